@@ -1,0 +1,1 @@
+"""quatbook: quaternions for the book *Rotations in 3D and Quaternions*."""
