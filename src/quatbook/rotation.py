@@ -1,0 +1,508 @@
+"""Rotations of R^3 by unit quaternions: axis-angle, matrices, scipy.
+
+Conventions (the same in every module of :mod:`quatbook`): a quaternion is a
+float array of shape ``(..., 4)``, scalar-first ``(w, x, y, z)`` (the
+lecture's ``q = (s, v)``); vectors have shape ``(..., 3)``; leading dimensions
+broadcast like numpy; Hamilton's product. Rotations are **active**: the unit
+quaternion ``q = (cos α, n sin α)`` turns a vector ``r`` into the vector part
+of ``q r q̄``, the rotation about ``n`` by ``2α`` counterclockwise (right-hand
+rule) [1]_. ``q`` and ``-q`` give the same rotation.
+
+A nonzero quaternion that is not of unit norm is accepted wherever a rotation
+is meant and stands for the rotation of ``q / ‖q‖`` (lecture, formula (2)); the
+zero quaternion raises :class:`ValueError`.
+
+Matrices act on column vectors: ``as_matrix(q) @ v == rotate(q, v)``.
+
+References
+----------
+.. [1] Z. Šír, *Rotace ve 3D a kvaterniony*, lecture, MÚ UK.
+.. [2] F. L. Markley, "Unit quaternion from rotation matrix", Journal of
+   Guidance, Control, and Dynamics 31(2), 2008.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validation import (
+    as_float_array,
+    as_matrix3,
+    as_quaternion,
+    as_vector,
+    blockwise,
+    broadcast_leading,
+    require_nonzero,
+)
+from .algebra import _norm, _normalize
+
+__all__ = [
+    "from_axis_angle",
+    "as_axis_angle",
+    "as_matrix",
+    "from_matrix",
+    "rotate",
+    "canonical",
+    "angle_between",
+    "from_scipy",
+    "to_scipy",
+    "ROTATION_MATRIX_TOLERANCE",
+]
+
+#: Largest entry of ``|m mᵀ - I|`` (and of ``|det m - 1|``) that :func:`from_matrix`
+#: accepts as a rotation matrix; loose enough for float32 data.
+ROTATION_MATRIX_TOLERANCE = 1e-6
+
+# A quaternion whose norm is within this of 1 is used as given, so unit inputs
+# pass through bit for bit; others are divided by their norm.
+_UNIT_SLACK = 8 * np.finfo(np.float64).eps
+
+
+def _unit(q: np.ndarray, name: str = "q") -> np.ndarray:
+    """Validated quaternions made unit; exact unit inputs are returned unchanged."""
+    n = _norm(q)
+    require_nonzero(n, name)
+    if np.all(np.abs(n - 1.0) <= _UNIT_SLACK):
+        return q
+    return q / n[..., None]
+
+
+def from_axis_angle(axis, angle) -> np.ndarray:
+    """Unit quaternion of the rotation about `axis` by `angle` (radians, counterclockwise).
+
+    ``from_axis_angle(n, θ) == (cos(θ/2), n sin(θ/2))`` for a unit vector
+    ``n``; then ``rotate(q, r)`` turns ``r`` about ``n`` by ``θ`` by the right-hand
+    rule (Rodrigues' formula
+    ``r' = (1 - cos θ)(r·n)n + r cos θ + (n × r) sin θ``).
+
+    Parameters
+    ----------
+    axis : array_like, shape (..., 3)
+        Nonzero rotation axes; they are normalised.
+    angle : array_like, shape (...)
+        Rotation angles in radians; broadcasts with the leading shape of `axis`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        Unit quaternions ``(w, x, y, z)``.
+
+    Raises
+    ------
+    ValueError
+        If `axis` has the wrong shape or a zero vector, or the shapes do not
+        broadcast.
+
+    Examples
+    --------
+    >>> from_axis_angle([0, 0, 1], np.pi / 2)
+    array([0.70710678, 0.        , 0.        , 0.70710678])
+    >>> from_axis_angle([0, 0, 2], [0, np.pi]).round(12) + 0.0
+    array([[1., 0., 0., 0.],
+           [0., 0., 0., 1.]])
+    """
+    axis = as_vector(axis, "axis")
+    angle = as_float_array(angle, "angle")
+    lead = broadcast_leading([("axis", axis.shape[:-1]), ("angle", angle.shape)])
+    n = _norm(axis)
+    require_nonzero(n, "axis", "vector")
+    half = 0.5 * angle
+    out = np.empty(lead + (4,))
+    out[..., 0] = np.cos(half)
+    out[..., 1:] = (np.sin(half) / np.broadcast_to(n, lead))[..., None] * axis
+    return out
+
+
+def _canonical_sign(q: np.ndarray) -> np.ndarray:
+    """+1 or -1 per quaternion, so that sign * q has w > 0, or w == 0 and first nonzero > 0."""
+    sign = np.ones(q.shape[:-1])
+    decided = np.zeros(q.shape[:-1], dtype=bool)
+    for c in range(4):
+        comp = q[..., c]
+        sign = np.where(~decided & (comp < 0), -1.0, sign)
+        decided |= comp != 0
+    return sign
+
+
+def canonical(q) -> np.ndarray:
+    """The representative of ``±q`` with ``w >= 0`` (the same rotation, a definite sign).
+
+    ``canonical(q)`` is ``q`` or ``-q``: the one with ``w > 0``; when ``w == 0``
+    (rotations by exactly π), the one whose first nonzero component is
+    positive. So ``canonical(q) == canonical(-q)`` for every `q`.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Quaternions ``(w, x, y, z)``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        `q` or `-q`, entry by entry.
+
+    Examples
+    --------
+    >>> canonical([-1, 0, 0, 0])
+    array([1., 0., 0., 0.])
+    >>> canonical([0, 0, -1, 1])
+    array([ 0.,  0.,  1., -1.])
+    """
+    q = as_quaternion(q)
+    return _canonical_sign(q)[..., None] * q + 0.0  # + 0.0 turns -0.0 into 0.0
+
+
+def as_axis_angle(q):
+    """Rotation axis and angle of a quaternion: ``q ~ (cos(θ/2), n sin(θ/2))``.
+
+    Inverse of :func:`from_axis_angle`:
+    ``rotate(from_axis_angle(*as_axis_angle(q)), v) == rotate(q, v)``. The angle
+    is ``θ = 2 atan2(‖v‖, |w|)`` in ``[0, π]``, accurate for tiny angles (no
+    ``arccos`` of a number near 1). The axis is the unit vector ``n`` of
+    ``canonical(q)``; for the identity (``θ = 0``) it is ``(1, 0, 0)`` by
+    convention, and for ``θ = π`` its first nonzero component is positive.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Nonzero quaternions ``(w, x, y, z)``.
+
+    Returns
+    -------
+    axis : numpy.ndarray, shape (..., 3)
+        Unit rotation axes.
+    angle : numpy.ndarray, shape (...)
+        Rotation angles in ``[0, π]``.
+
+    Raises
+    ------
+    ValueError
+        If an entry of `q` is the zero quaternion.
+
+    Examples
+    --------
+    >>> axis, angle = as_axis_angle([0, 0, 0, 1])
+    >>> axis, angle
+    (array([0., 0., 1.]), array(3.14159265))
+    >>> axis, angle = as_axis_angle([-1, 0, 0, 0])
+    >>> axis, angle
+    (array([1., 0., 0.]), array(0.))
+    >>> as_axis_angle([1, 1e-20, 0, 0])[1]
+    array(2.e-20)
+    """
+    q = _unit(as_quaternion(q))
+    q = _canonical_sign(q)[..., None] * q
+    w, v = q[..., 0], q[..., 1:]
+    r = _norm(v)
+    angle = np.asarray(2.0 * np.arctan2(r, w))
+    axis = np.zeros(v.shape)
+    axis[..., 0] = 1.0
+    np.divide(v, r[..., None], out=axis, where=(r > 0)[..., None])
+    return axis, angle
+
+
+def _matrix_kernel(q: np.ndarray) -> np.ndarray:
+    w, x, y, z = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
+    m = np.empty((len(q), 3, 3))
+    m[:, 0, 0] = 1 - 2 * (y * y + z * z)
+    m[:, 0, 1] = 2 * (x * y - w * z)
+    m[:, 0, 2] = 2 * (x * z + w * y)
+    m[:, 1, 0] = 2 * (x * y + w * z)
+    m[:, 1, 1] = 1 - 2 * (x * x + z * z)
+    m[:, 1, 2] = 2 * (y * z - w * x)
+    m[:, 2, 0] = 2 * (x * z - w * y)
+    m[:, 2, 1] = 2 * (y * z + w * x)
+    m[:, 2, 2] = 1 - 2 * (x * x + y * y)
+    return m
+
+
+def as_matrix(q) -> np.ndarray:
+    """Rotation matrix of a quaternion: ``as_matrix(q) @ v == vector part of q v q̄``.
+
+    For a unit ``q = (w, x, y, z)``::
+
+        [[1 - 2(y² + z²),  2(xy - wz),      2(xz + wy)    ],
+         [2(xy + wz),      1 - 2(x² + z²),  2(yz - wx)    ],
+         [2(xz - wy),      2(yz + wx),      1 - 2(x² + y²)]]
+
+    A non-unit `q` is normalised first. ``as_matrix(q) == as_matrix(-q)`` and
+    ``as_matrix(multiply(p, q)) == as_matrix(p) @ as_matrix(q)``.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Nonzero quaternions ``(w, x, y, z)``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3, 3)
+        Rotation matrices (orthogonal, determinant 1), acting on column vectors.
+
+    Raises
+    ------
+    ValueError
+        If an entry of `q` is the zero quaternion.
+
+    Examples
+    --------
+    >>> as_matrix([1, 0, 0, 0])
+    array([[1., 0., 0.],
+           [0., 1., 0.],
+           [0., 0., 1.]])
+    >>> as_matrix([0, 0, 0, 2])
+    array([[-1.,  0.,  0.],
+           [ 0., -1.,  0.],
+           [ 0.,  0.,  1.]])
+    """
+    q = _unit(as_quaternion(q))
+    return blockwise(_matrix_kernel, [q], [(4,)], (3, 3), q.shape[:-1])
+
+
+def _rotate_kernel(q: np.ndarray, v: np.ndarray) -> np.ndarray:
+    w, u = q[:, :1], q[:, 1:]
+    # q v q̄ = v + 2w (u × v) + 2 u × (u × v), written with t = 2 u × v.
+    t = 2.0 * _cross(u, v)
+    return v + w * t + _cross(u, t)
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Cross product of (b, 3) blocks (faster than np.cross on small blocks)."""
+    a1, a2, a3 = a[:, 0], a[:, 1], a[:, 2]
+    b1, b2, b3 = b[:, 0], b[:, 1], b[:, 2]
+    out = np.empty((max(len(a), len(b)), 3))
+    out[:, 0] = a2 * b3 - a3 * b2
+    out[:, 1] = a3 * b1 - a1 * b3
+    out[:, 2] = a1 * b2 - a2 * b1
+    return out
+
+
+def rotate(q, v) -> np.ndarray:
+    """Rotate vectors: the vector part of ``q v q̄`` (active rotation).
+
+    For a unit ``q = (w, u)``, ``rotate(q, v) == v + 2w (u × v) + 2 u × (u × v)``,
+    the lecture's ``(s² - u·u) v + 2(u·v) u + 2s (u × v)`` rearranged. A non-unit
+    `q` is normalised first (lecture, formula (2)). Lengths, angles and
+    orientation are preserved; ``rotate(q, v) == as_matrix(q) @ v``.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Nonzero quaternions ``(w, x, y, z)``.
+    v : array_like, shape (..., 3)
+        Vectors; the leading shapes of `q` and `v` broadcast.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3)
+        The rotated vectors.
+
+    Raises
+    ------
+    ValueError
+        If the shapes are wrong or do not broadcast, a value is not finite,
+        or an entry of `q` is zero.
+
+    Examples
+    --------
+    >>> q = from_axis_angle([0, 0, 1], np.pi / 2)
+    >>> rotate(q, [1, 0, 0]).round(12) + 0.0
+    array([0., 1., 0.])
+    >>> rotate(q, [[1, 0, 0], [0, 0, 5]]).round(12) + 0.0
+    array([[0., 1., 0.],
+           [0., 0., 5.]])
+    """
+    q = _unit(as_quaternion(q))
+    v = as_vector(v, "v")
+    lead = broadcast_leading([("q", q.shape[:-1]), ("v", v.shape[:-1])])
+    return blockwise(_rotate_kernel, [q, v], [(4,), (3,)], (3,), lead)
+
+
+def _from_matrix_kernel(m: np.ndarray) -> np.ndarray:
+    m00, m01, m02 = m[:, 0, 0], m[:, 0, 1], m[:, 0, 2]
+    m10, m11, m12 = m[:, 1, 0], m[:, 1, 1], m[:, 1, 2]
+    m20, m21, m22 = m[:, 2, 0], m[:, 2, 1], m[:, 2, 2]
+    b = len(m)
+    out = np.empty((b, 6))
+    # How far m is from a rotation: max |m mᵀ - I| and det m.
+    r0, r1, r2 = m[:, 0, :], m[:, 1, :], m[:, 2, :]
+    gram = np.stack(
+        [
+            np.einsum("ij,ij->i", r0, r0) - 1,
+            np.einsum("ij,ij->i", r1, r1) - 1,
+            np.einsum("ij,ij->i", r2, r2) - 1,
+            np.einsum("ij,ij->i", r0, r1),
+            np.einsum("ij,ij->i", r0, r2),
+            np.einsum("ij,ij->i", r1, r2),
+        ],
+        axis=-1,
+    )
+    out[:, 4] = np.max(np.abs(gram), axis=-1)
+    out[:, 5] = (
+        m00 * (m11 * m22 - m12 * m21)
+        - m01 * (m10 * m22 - m12 * m20)
+        + m02 * (m10 * m21 - m11 * m20)
+    )
+    # Markley's method: the column of the symmetric matrix 4 q qᵀ with the
+    # largest diagonal entry, normalised. Exact for rotations by π.
+    trace = m00 + m11 + m22
+    choice = np.argmax(np.stack([trace, m00, m11, m22], axis=-1), axis=-1)
+    cols = np.empty((b, 4, 4))
+    cols[:, 0] = np.stack([1 + trace, m21 - m12, m02 - m20, m10 - m01], axis=-1)
+    cols[:, 1] = np.stack([m21 - m12, 1 + m00 - m11 - m22, m01 + m10, m02 + m20], axis=-1)
+    cols[:, 2] = np.stack([m02 - m20, m01 + m10, 1 - m00 + m11 - m22, m12 + m21], axis=-1)
+    cols[:, 3] = np.stack([m10 - m01, m02 + m20, m12 + m21, 1 - m00 - m11 + m22], axis=-1)
+    q = cols[np.arange(b), choice]
+    q /= np.sqrt(np.einsum("ij,ij->i", q, q))[:, None]
+    out[:, :4] = _canonical_sign(q)[:, None] * q + 0.0
+    return out
+
+
+def from_matrix(m) -> np.ndarray:
+    """Unit quaternion of a rotation matrix: ``as_matrix(from_matrix(m)) == m``.
+
+    Uses Markley's method [2]_ (of the four ways to read ``q`` off ``m`` it
+    takes the best conditioned), so rotations by exactly π about any axis come
+    out right. The result is :func:`canonical` (``w >= 0``).
+
+    Parameters
+    ----------
+    m : array_like, shape (..., 3, 3)
+        Rotation matrices: orthogonal with determinant 1, to within
+        :data:`ROTATION_MATRIX_TOLERANCE`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        Unit quaternions ``(w, x, y, z)`` with ``w >= 0``.
+
+    Raises
+    ------
+    ValueError
+        If `m` has the wrong shape, a value is not finite, or an entry is not a
+        rotation matrix (a reflection, a scaling, a shear).
+
+    Examples
+    --------
+    >>> from_matrix(np.eye(3))
+    array([1., 0., 0., 0.])
+    >>> from_matrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]])
+    array([0.70710678, 0.        , 0.        , 0.70710678])
+    >>> from_matrix([[0, 1, 0], [1, 0, 0], [0, 0, -1]])  # by π about (1, 1, 0)
+    array([0.        , 0.70710678, 0.70710678, 0.        ])
+    >>> from_matrix(np.diag([1.0, 1.0, -1.0]))
+    Traceback (most recent call last):
+        ...
+    ValueError: Expected `m` to be a rotation matrix (orthogonal, determinant 1), got determinant -1 and max |m mᵀ - I| = 0.
+    """
+    m = as_matrix3(m)
+    lead = m.shape[:-2]
+    res = blockwise(_from_matrix_kernel, [m], [(3, 3)], (6,), lead)
+    orth, det = res[..., 4], res[..., 5]
+    bad = (orth > ROTATION_MATRIX_TOLERANCE) | (np.abs(det - 1) > ROTATION_MATRIX_TOLERANCE)
+    if bad.any():
+        index = tuple(int(i) for i in np.argwhere(bad)[0])
+        where = f" at index {index}" if index else ""
+        raise ValueError(
+            "Expected `m` to be a rotation matrix (orthogonal, determinant 1), got "
+            f"determinant {det[index]:.3g} and max |m mᵀ - I| = {orth[index]:.3g}{where}."
+        )
+    return res[..., :4].copy()
+
+
+def angle_between(p, q) -> np.ndarray:
+    """Angle of the rotation that takes `p` to `q`, in ``[0, π]`` (sign-independent).
+
+    ``angle_between(p, q) == as_axis_angle(multiply(conjugate(p), q))[1]``, the
+    geodesic distance of the two rotations in SO(3); it is unchanged by
+    ``p -> -p`` or ``q -> -q``. Computed as ``2 atan2(‖vec(p̄q)‖, |scal(p̄q)|)``,
+    accurate for nearby rotations.
+
+    Parameters
+    ----------
+    p, q : array_like, shape (..., 4)
+        Nonzero quaternions; leading shapes broadcast.
+
+    Returns
+    -------
+    numpy.ndarray, shape (...)
+        Angles in radians.
+
+    Examples
+    --------
+    >>> p = from_axis_angle([0, 0, 1], 0.25)
+    >>> q = from_axis_angle([0, 0, 1], 1.0)
+    >>> angle_between(p, q)
+    array(0.75)
+    >>> angle_between(p, -q)
+    array(0.75)
+    """
+    from .algebra import multiply
+
+    p = _unit(as_quaternion(p, "p"), "p")
+    q = _unit(as_quaternion(q, "q"), "q")
+    broadcast_leading([("p", p.shape[:-1]), ("q", q.shape[:-1])])
+    pbar = p * np.array([1.0, -1.0, -1.0, -1.0])
+    r = multiply(pbar, q)
+    return np.asarray(2.0 * np.arctan2(_norm(r[..., 1:]), np.abs(r[..., 0])))
+
+
+def from_scipy(rotation) -> np.ndarray:
+    """Quaternions ``(w, x, y, z)`` of a :class:`scipy.spatial.transform.Rotation`.
+
+    scipy stores quaternions scalar-last ``(x, y, z, w)`` by default; this
+    function asks it for scalar-first order explicitly, so
+    ``as_matrix(from_scipy(r)) == r.as_matrix()``.
+
+    Parameters
+    ----------
+    rotation : scipy.spatial.transform.Rotation
+        One rotation or a stack of them.
+
+    Returns
+    -------
+    numpy.ndarray, shape (4,) or (n, 4)
+        Unit quaternions ``(w, x, y, z)``.
+
+    Examples
+    --------
+    >>> from scipy.spatial.transform import Rotation
+    >>> from_scipy(Rotation.from_rotvec([0, 0, np.pi / 2]))
+    array([0.70710678, 0.        , 0.        , 0.70710678])
+    """
+    if not hasattr(rotation, "as_quat"):
+        raise ValueError(
+            "Expected `rotation` to be a scipy.spatial.transform.Rotation, "
+            f"got {type(rotation).__name__}."
+        )
+    return np.asarray(rotation.as_quat(scalar_first=True), dtype=np.float64)
+
+
+def to_scipy(q):
+    """A :class:`scipy.spatial.transform.Rotation` for quaternions ``(w, x, y, z)``.
+
+    Passes ``scalar_first=True`` to scipy, so ``from_scipy(to_scipy(q))`` is
+    ``normalize(q)`` up to sign. scipy is imported only when this is called.
+
+    Parameters
+    ----------
+    q : array_like, shape (4,) or (n, 4)
+        Nonzero quaternions ``(w, x, y, z)``.
+
+    Returns
+    -------
+    scipy.spatial.transform.Rotation
+        The same rotation(s).
+
+    Examples
+    --------
+    >>> r = to_scipy([0, 0, 0, 1])
+    >>> r.apply([1, 0, 0]).round(12) + 0.0
+    array([-1.,  0.,  0.])
+    """
+    from scipy.spatial.transform import Rotation
+
+    q = as_quaternion(q)
+    if q.ndim > 2:
+        raise ValueError(f"Expected `q` to have shape (4,) or (n, 4), got {q.shape}.")
+    q = _normalize(q)
+    return Rotation.from_quat(q, scalar_first=True)
