@@ -1,0 +1,89 @@
+# The two commands: `make book` builds the website, `make test` runs every test.
+# Both set everything up on a fresh machine: a virtual environment in .venv with the locked
+# dependencies (requirements.lock) and the package, and the site's own copy of MathJax.
+
+SHELL := /bin/bash
+.SHELLFLAGS := -euo pipefail -c
+.DEFAULT_GOAL := help
+
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+UV_VERSION := 0.13.15
+PORT ?= 8000
+SOLUTIONS ?= show
+
+# Off-screen rendering through EGL (Mesa): without it VTK first tries X and its warning leaks into pages.
+export VTK_DEFAULT_OPENGL_WINDOW := vtkEGLRenderWindow
+export PYVISTA_OFF_SCREEN := true
+export PYDEVD_DISABLE_FILE_VALIDATION := 1
+export JUPYTER_PLATFORM_DIRS := 1
+
+
+.PHONY: help book test serve lab lock page sysdeps venv assets clean
+
+help:
+	@echo "make book     build the website into _build/html (executes every chapter)"
+	@echo "make test     every test: unit, property, doctests, ledger, strict build, browser"
+	@echo "make serve    serve _build/html on http://127.0.0.1:$(PORT)/"
+	@echo "make lab      open the chapters as notebooks in JupyterLab"
+	@echo "make book SOLUTIONS=hide   the student edition: no solutions in the HTML"
+
+$(BIN)/activate:
+	$(PYTHON) -m venv $(VENV)
+
+$(VENV)/.installed: requirements.lock pyproject.toml | $(BIN)/activate
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check "uv==$(UV_VERSION)"
+	$(BIN)/uv pip sync --quiet --python $(BIN)/python requirements.lock
+	$(BIN)/uv pip install --quiet --python $(BIN)/python --no-deps -e .
+	touch $@
+
+venv: $(VENV)/.installed
+
+node_modules/mathjax/es5/tex-chtml.js: package.json package-lock.json
+	npm ci --no-audit --no-fund --loglevel=error
+	touch $@
+
+book/_static/mathjax/tex-chtml.js: node_modules/mathjax/es5/tex-chtml.js
+	rm -rf book/_static/mathjax
+	mkdir -p book/_static
+	cp -r node_modules/mathjax/es5 book/_static/mathjax
+
+assets: book/_static/mathjax/tex-chtml.js
+
+book: venv assets
+	@if [ -n "$${CI:-}" ]; then echo "CI: clean build (no execution cache)"; rm -rf _build; fi
+	$(BIN)/python tools/build_book.py --solutions $(SOLUTIONS)
+	@echo
+	@echo "The book is built: $(CURDIR)/_build/html/index.html"
+	@echo "Serve it with 'make serve' and open http://127.0.0.1:$(PORT)/ (the 3D scenes need http)."
+
+sysdeps:
+	@if ! command -v chromium >/dev/null 2>&1; then \
+	  if [ "$$(id -u)" = "0" ]; then \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; \
+	  else \
+	    echo "The browser tests need Debian's chromium. Run:  sudo apt-get install -y chromium"; exit 1; \
+	  fi; \
+	fi
+
+test: venv assets sysdeps
+	$(MAKE) --no-print-directory book
+	$(BIN)/python -m pytest
+
+serve:
+	@test -f _build/html/index.html || { echo "No site yet: run 'make book' first."; exit 1; }
+	$(BIN)/python -m http.server $(PORT) --bind 127.0.0.1 --directory _build/html
+
+lab: venv
+	$(BIN)/jupyter lab --notebook-dir=book
+
+# A strict mini-site with a single page, for writing a chapter: make page PAGE=rotation
+page: venv assets
+	$(BIN)/python tools/build_book.py --page $(PAGE) --output /tmp/page-$(PAGE)
+
+lock:
+	$(BIN)/uv pip compile --quiet --python $(BIN)/python --generate-hashes requirements.in -o requirements.lock
+
+clean:
+	rm -rf _build book/_static/mathjax book/_static/scenes

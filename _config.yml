@@ -1,0 +1,76 @@
+# Jupyter Book 1.x configuration: a strict build that executes every chapter and fetches nothing.
+title: "Rotations in 3D and Quaternions"
+author: "The quatbook authors, after the lecture of Zbyněk Šír (MÚ UK)"
+copyright: "2026"
+only_build_toc_files: true
+exclude_patterns:
+  - .venv
+  - node_modules
+  - src
+  - tests
+  - benchmarks
+  - README.md
+  - LICENSE*
+  - book/_exercises
+  - tools
+  - .pytest_cache
+  - .hypothesis
+  - "_build"
+  - "**/.ipynb_checkpoints"
+
+execute:
+  execute_notebooks: cache      # `make test` under CI=true removes _build first: CI builds clean
+  timeout: 600
+  allow_errors: false
+  raise_on_error: true          # a failing cell fails the build
+  stderr_output: error          # anything written to stderr by a cell is a build error
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - colon_fence
+    - deflist
+    - dollarmath
+    - substitution
+  myst_heading_anchors: 3
+
+bibtex_bibfiles:
+  - book/references.bib
+
+launch_buttons:
+  notebook_interface: jupyterlab
+  binderhub_url: ""
+  jupyterhub_url: ""
+  colab_url: ""
+  thebe: false
+
+repository:
+  url: https://github.com/quatbook/rotations-in-3d-and-quaternions
+  path_to_book: ""
+  branch: main
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  use_multitoc_numbering: true
+  home_page_in_navbar: true
+  extra_footer: "Text CC BY-SA 4.0, code MIT. Every theorem in this book is checked by sympy on every build."
+
+sphinx:
+  extra_extensions:
+    - sphinx_proof
+    - sphinx_exercise
+    - sphinx.ext.autodoc
+    - sphinx.ext.autosummary
+    - sphinx.ext.napoleon
+  config:
+    html_static_path: ["book/_static"]
+    mathjax_path: "mathjax/tex-chtml.js"
+    html_show_sourcelink: true
+    nb_merge_streams: true
+    suppress_warnings: []
+    bibtex_reference_style: author_year
+    autodoc_typehints: none
+    napoleon_numpy_docstring: true
+    napoleon_google_docstring: false

@@ -1,0 +1,8 @@
+# Table of contents: the chapters follow the lecture's order.
+format: jb-book
+root: book/intro
+parts:
+  - caption: Appendices
+    chapters:
+      - file: book/conventions
+      - file: book/bibliography
