@@ -1,0 +1,24 @@
+"""Answer checkers for the book's exercises, one module per chapter topic.
+
+Each checker takes the student's answer and returns a
+:class:`~quatbook.exercises._feedback.Feedback`: correct, wrong with a hint that
+names the mistake where it can, or a plain message for a malformed answer. A
+checker never raises for a student's answer and never evaluates text.
+
+Quaternions are scalar-first ``(w, x, y, z)``; rotations are active,
+``v ↦ q v q̄``; angles are in radians.
+
+Modules: :mod:`~quatbook.exercises.euler`, :mod:`~quatbook.exercises.algebra`,
+:mod:`~quatbook.exercises.matrix_forms`, :mod:`~quatbook.exercises.rotation`,
+:mod:`~quatbook.exercises.double_cover`, :mod:`~quatbook.exercises.interpolation`.
+
+Examples
+--------
+>>> from quatbook.exercises import rotation as ex
+>>> print(ex.check_rotate_vector(...))
+… Not answered yet: replace the ... in the cell above by your answer and run it again.
+"""
+
+from ._feedback import MISTAKES, Feedback
+
+__all__ = ["Feedback", "MISTAKES"]

@@ -1,0 +1,255 @@
+"""Checking "find all" answers: a one-parameter family of unit quaternions.
+
+A family is a Python function ``q(t)`` of one real parameter, or a sympy
+expression (a Matrix, a list of four expressions or a ``sympy.Quaternion``) in
+one symbol; by default ``t`` runs over ``[0, 2π]``, and a pair
+``(family, (t_min, t_max))`` chooses another interval. Quaternions are
+scalar-first ``(w, x, y, z)``.
+
+The solution sets checked here are great circles ``cos ψ u + sin ψ w`` of S^3.
+A family is *correct* if every value is a solution (symbolically for sympy
+families, and at densely sampled parameters for every family) and *complete*
+if its values leave no gap on that circle.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._feedback import Malformed, StudentError, Unanswered, as_array, call_student
+
+__all__ = ["Family", "as_family", "circle_gaps"]
+
+#: A family is complete when no arc of the solution circle longer than this
+#: (radians) is missed by the sampled values.
+MAX_GAP = 0.05
+_START_SAMPLES = 721
+_MAX_SAMPLES = 40000
+
+
+class Family:
+    """A coerced family: sampled values, and the sympy form if there is one."""
+
+    def __init__(self, evaluate, domain, symbolic=None, symbol=None):
+        self.evaluate = evaluate
+        self.domain = domain
+        self.symbolic = symbolic
+        self.symbol = symbol
+
+    def sample(self):
+        """Values at parameters refined until neighbouring values are close.
+
+        Returns
+        -------
+        ts : numpy.ndarray, shape (n,)
+        qs : numpy.ndarray, shape (n, 4)
+        """
+        ts = np.linspace(*self.domain, _START_SAMPLES)
+        qs = np.array([self.evaluate(t) for t in ts])
+        for _ in range(12):
+            steps = np.linalg.norm(np.diff(qs, axis=0), axis=1)
+            coarse = np.nonzero(steps > MAX_GAP / 2)[0]
+            if coarse.size == 0 or ts.size + coarse.size > _MAX_SAMPLES:
+                break
+            mids = (ts[coarse] + ts[coarse + 1]) / 2
+            new = np.array([self.evaluate(t) for t in mids])
+            order = np.argsort(np.concatenate([ts, mids]), kind="stable")
+            ts = np.concatenate([ts, mids])[order]
+            qs = np.concatenate([qs, new])[order]
+        return ts, qs
+
+
+def _parse_domain(domain):
+    try:
+        bounds = as_array(domain, (2,), what="an interval (t_min, t_max)")
+    except Malformed as error:
+        raise Malformed(f"{error} Write the answer as (family, (t_min, t_max)).") from None
+    if not bounds[0] < bounds[1]:
+        raise Malformed(f"The interval must have t_min < t_max, got {tuple(bounds)}.")
+    return tuple(float(b) for b in bounds)
+
+
+def as_family(answer, what="a family of quaternions q(t)"):
+    """Coerce a "find all" answer to a :class:`Family`, or raise Malformed.
+
+    Examples
+    --------
+    >>> import sympy
+    >>> t = sympy.Symbol("t")
+    >>> family = as_family(sympy.Matrix([sympy.cos(t), sympy.sin(t), 0, 0]))
+    >>> family.domain == (0.0, 2 * np.pi), family.evaluate(0.0)
+    (True, array([1., 0., 0., 0.]))
+    >>> as_family((lambda t: [np.cos(t), 0, 0, np.sin(t)], (0, np.pi))).domain
+    (0.0, 3.141592653589793)
+    """
+    import sympy
+
+    domain = (0.0, 2 * np.pi)
+    if isinstance(answer, tuple) and len(answer) == 2 and not isinstance(answer[0], (int, float)):
+        answer, domain = answer[0], _parse_domain(answer[1])
+    if answer is Ellipsis:
+        raise Unanswered
+    if isinstance(answer, (str, bytes)):
+        raise Malformed(
+            f"Expected {what}, got the string {answer!r}. Text is not evaluated: define a "
+            "Python function of t, or build sympy expressions from t = sympy.Symbol('t')."
+        )
+    if callable(answer) and not isinstance(answer, (sympy.Basic, sympy.MatrixBase)):
+        function = answer
+
+        def evaluate(t):
+            value = call_student(function, float(t))
+            if value is Ellipsis:
+                raise Unanswered
+            try:
+                q = as_array(value, (4,), what="a quaternion (w, x, y, z)")
+            except Malformed as error:
+                raise StudentError(f"For t = {t:.4g} your function returned: {error}") from None
+            return q
+
+        return Family(evaluate, domain)
+    if type(answer).__name__ == "Quaternion" and hasattr(answer, "a"):
+        answer = [answer.a, answer.b, answer.c, answer.d]
+    if isinstance(answer, (list, tuple)):
+        if any(isinstance(a, str) for a in answer):
+            raise Malformed("Expected sympy expressions, got text; build them from a sympy Symbol.")
+        try:
+            answer = sympy.Matrix([sympy.sympify(a, strict=True) for a in answer])
+        except (sympy.SympifyError, TypeError, ValueError):
+            raise Malformed(f"Expected {what}: a function of t or four sympy expressions in t.") from None
+    if not isinstance(answer, sympy.MatrixBase):
+        raise Malformed(
+            f"Expected {what}: a Python function of one parameter, or four sympy "
+            f"expressions in one symbol; got {type(answer).__name__}."
+        )
+    matrix = sympy.Matrix(answer).reshape(len(answer), 1)
+    if matrix.shape != (4, 1):
+        raise Malformed(f"Expected four components (w, x, y, z), got {len(answer)}.")
+    symbols = matrix.free_symbols
+    if len(symbols) != 1:
+        if not symbols:
+            raise Malformed(
+                "Your answer has no parameter: it is a single quaternion. Give a "
+                "family, a formula in one sympy Symbol such as t."
+            )
+        names = ", ".join(sorted(map(str, symbols)))
+        raise Malformed(f"Use exactly one parameter; your answer contains {names}.")
+    (symbol,) = symbols
+    function = sympy.lambdify(symbol, list(matrix), modules="numpy")
+
+    def evaluate(t):
+        with np.errstate(all="ignore"):
+            try:
+                value = np.array(function(float(t)), dtype=complex)
+            except (ZeroDivisionError, ValueError, TypeError, OverflowError) as error:
+                raise StudentError(f"Your formula cannot be evaluated at {symbol} = {t:.4g}: {error}.") from None
+        if not np.all(np.isfinite(value)):
+            raise StudentError(f"Your formula is undefined (NaN or infinite) at {symbol} = {t:.4g}.")
+        if np.any(np.abs(value.imag) > 1e-9):
+            raise StudentError(f"Your formula is not real at {symbol} = {t:.4g}.")
+        return value.real
+
+    return Family(evaluate, domain, symbolic=matrix, symbol=symbol)
+
+
+def circle_gaps(points, u, w):
+    """Largest arcs of the circle ``cos ψ u + sin ψ w`` missed by `points`.
+
+    Returns
+    -------
+    gap : float
+        The largest gap between the angles ψ of the points (radians, of 2π).
+    gap_mod_pi : float
+        The same after identifying ψ with ψ + π (that is, q with -q).
+    spread : float
+        The length of the shortest arc holding every point, q and -q identified
+        (0 for a single rotation).
+    missed : float
+        The angle ψ in the middle of the largest gap.
+
+    Examples
+    --------
+    >>> u, w = np.eye(4)[0], np.eye(4)[1]
+    >>> psi = np.linspace(0, np.pi, 200)
+    >>> gap, gap_mod_pi, spread, missed = circle_gaps(np.outer(np.cos(psi), u) + np.outer(np.sin(psi), w), u, w)
+    >>> round(gap, 3), gap_mod_pi < 0.05
+    (3.142, True)
+    """
+    psi = np.sort(np.mod(np.arctan2(points @ w, points @ u), 2 * np.pi))
+
+    def largest(angles, period):
+        angles = np.sort(np.mod(angles, period))
+        diffs = np.diff(np.concatenate([angles, [angles[0] + period]]))
+        k = int(np.argmax(diffs))
+        return float(diffs[k]), float(angles[k] + diffs[k] / 2)
+
+    gap, missed = largest(psi, 2 * np.pi)
+    gap_mod_pi, _ = largest(psi, np.pi)
+    return gap, gap_mod_pi, np.pi - gap_mod_pi, missed
+
+
+def verify_family(exercise, answer, u, w, solves, diagnose, residual):
+    """Check a "find all" answer whose solutions form the circle ``cos ψ u + sin ψ w``.
+
+    Parameters
+    ----------
+    exercise : str
+        The exercise id.
+    answer : object
+        The student's family (see :func:`as_family`).
+    u, w : numpy.ndarray, shape (4,)
+        An orthonormal pair spanning the plane of the solution circle.
+    solves : callable
+        ``solves(qs)`` for an array of shape (n, 4): a boolean array, which rows are solutions.
+    diagnose : callable
+        ``diagnose(q)`` for one non-solution: a mistake code or None.
+    residual : callable
+        ``residual(matrix)`` for a sympy column of four entries: the sympy
+        expressions that vanish identically if and only if every value is a solution.
+
+    Returns
+    -------
+    Feedback
+    """
+    import sympy
+
+    from ._feedback import Feedback
+
+    family = as_family(answer)
+    ts, qs = family.sample()
+    good = solves(qs)
+    if not np.all(good):
+        k = int(np.argmin(good))
+        shown = np.array2string(qs[k], precision=4, separator=", ", suppress_small=True)
+        code = diagnose(qs[k])
+        return Feedback.wrong(
+            exercise,
+            f"For t = {ts[k]:.4g} your family gives q = {shown}, which is not a solution.",
+            hint="" if code else "Check your formula at that parameter by hand.",
+            mistake=code,
+        )
+    how = "at every one of the sampled parameters"
+    if family.symbolic is not None:
+        proved = all(sympy.simplify(e) == 0 for e in residual(family.symbolic))
+        if proved:
+            how = "symbolically, for every value of the parameter"
+    gap, gap_mod_pi, spread, missed = circle_gaps(qs, u, w)
+    example = np.cos(missed) * u + np.sin(missed) * w
+    shown = np.array2string(example, precision=4, separator=", ", suppress_small=True)
+    if spread < MAX_GAP:
+        return Feedback.wrong(exercise, "Your family gives a single solution (up to rounding).", mistake="only-one")
+    if gap > MAX_GAP:
+        if gap_mod_pi <= MAX_GAP:
+            return Feedback.wrong(
+                exercise, f"Your family misses, for example, q = {shown}: the negatives of its values.",
+                mistake="minus-q",
+            )
+        return Feedback.wrong(
+            exercise, f"Your family misses solutions, for example q = {shown}.", mistake="incomplete"
+        )
+    return Feedback.correct_answer(
+        exercise,
+        f"Every value is a solution (checked {how}) and the family passes through every "
+        f"solution: no arc longer than {MAX_GAP} rad of the solution circle is missed "
+        f"({ts.size} samples).",
+    )
