@@ -27,6 +27,9 @@ from .algebra import (
     scalar,
     vector,
 )
+from .euler import as_euler, from_euler
+from .hopf import hopf, hopf_fiber, inverse_stereographic, stereographic
+from .interpolation import lerp, nlerp, piecewise_slerp, slerp, spline
 from .rotation import (
     angle_between,
     as_axis_angle,
@@ -60,4 +63,15 @@ __all__ = [
     "angle_between",
     "from_scipy",
     "to_scipy",
+    "from_euler",
+    "as_euler",
+    "lerp",
+    "nlerp",
+    "slerp",
+    "piecewise_slerp",
+    "spline",
+    "hopf",
+    "hopf_fiber",
+    "stereographic",
+    "inverse_stereographic",
 ]
