@@ -1,0 +1,483 @@
+"""The ledger's machinery: steps, claims, negative twins and the decision procedures.
+
+A *step* is one equality (or one ideal membership, or one inequality) that a decision
+procedure settles. A *claim* is a list of steps; a derivation is written as a chain
+``E0 = E1 = ... = En`` with :func:`chain`, which makes one step per ``=`` so that the
+checker reports the first line that does not follow from the previous one, with its
+residual. Every claim carries a *negative twin*: a wrong variant that the same checker
+must reject.
+
+Decision procedures (``Step.method``):
+
+``"expand"``
+    The residual ``lhs - rhs`` (numerator, after bringing to a common denominator) is
+    expanded; the step holds iff it expands to the zero polynomial.
+``"trig substitution"``
+    Every angle is rescaled so that all sines and cosines are of integer multiples,
+    multiple angles are expanded, ``sin t``/``cos t`` become polynomial variables
+    ``S``/``C``, and the residual is reduced modulo ``C**2 + S**2 - 1`` (and the
+    step's hypotheses) with a Groebner basis: the step holds iff the remainder is 0.
+``"Groebner"``
+    Ideal membership: the residual is reduced modulo a Groebner basis of the step's
+    hypotheses (polynomials assumed to vanish). The step holds iff the remainder is 0.
+``"trigsimp"``
+    ``sympy.trigsimp`` of the residual; the step holds iff it returns 0.
+``"nonzero"``
+    The opposite test: the step holds iff the reduced residual is *not* zero (used to
+    show that something fails, e.g. that NLERP is not uniform).
+``"rewriting"``
+    Words in the free algebra on i, j, k with a sign: the step holds iff one
+    application of one relation (or an already derived product) turns the left word
+    into the right one.
+
+Matrices and vectors are compared entry by entry with the step's method.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import time
+from typing import Any, Callable
+
+import sympy as sp
+
+METHODS = ("expand", "trig substitution", "Groebner", "trigsimp", "nonzero", "rewriting")
+
+
+class ClaimFailed(AssertionError):
+    """Raised when a claim of the ledger does not verify, or its twin is accepted."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Word:
+    """A signed word in the free algebra on ``i, j, k``: ``sign * letters``.
+
+    ``Word(1, "")`` is 1, ``Word(-1, "ij")`` is ``-ij``.
+    """
+
+    sign: int
+    letters: str
+
+    def latex(self) -> str:
+        body = "".join(rf"\mathbf{{{c}}}" for c in self.letters) or "1"
+        return ("-" if self.sign < 0 else "") + body
+
+
+@dataclasses.dataclass(frozen=True)
+class Step:
+    """One verified line: ``lhs = rhs`` (or ``lhs in <hypotheses>``, or ``lhs != rhs``).
+
+    Parameters
+    ----------
+    lhs, rhs : sympy expression, sympy Matrix, or Word
+        The two sides. Matrices are compared entry by entry.
+    method : str
+        One of :data:`METHODS`.
+    reason : str
+        A few words saying why the step holds (shown in the book).
+    hypotheses : tuple of sympy expressions
+        Polynomials assumed to vanish (e.g. ``s**2 + x**2 + y**2 + z**2 - 1``).
+    rules : tuple of (Word, Word)
+        For ``"rewriting"``: the relations that may be applied (either direction).
+    latex : str, optional
+        How to print the step; by default the two sides are printed with sympy.
+    """
+
+    lhs: Any
+    rhs: Any
+    method: str = "expand"
+    reason: str = ""
+    hypotheses: tuple = ()
+    rules: tuple = ()
+    latex: str | None = None
+    lhs_latex: str | None = None
+    rhs_latex: str | None = None
+
+    def __post_init__(self):
+        if self.method not in METHODS:
+            raise ValueError(
+                f"Unknown method {self.method!r}; expected one of {', '.join(METHODS)}."
+            )
+
+
+@dataclasses.dataclass
+class Twin:
+    """The negative twin of a claim: a wrong variant that the checker must reject."""
+
+    description: str
+    steps: list
+    source: str = "mistake"  # "lecture" when it is the lecture's printed formula
+    printed: str | None = None  # the printed formula (LaTeX) when source == "lecture"
+    corrected: str | None = None  # the corrected formula (LaTeX)
+    where: str | None = None  # where in the lecture
+
+
+@dataclasses.dataclass
+class Claim:
+    """A labelled claim of the book with its proof steps and its negative twin."""
+
+    label: str
+    chapter: str
+    title: str
+    statement: str  # LaTeX
+    steps: list
+    twin: Twin
+    method: str = ""
+
+    def __post_init__(self):
+        if not self.method:
+            methods = []
+            for step in self.steps:
+                if step.method not in methods:
+                    methods.append(step.method)
+            if any(_is_matrix(s.lhs) for s in self.steps):
+                methods.insert(0, "matrix entrywise")
+            self.method = ", ".join(methods)
+
+
+@dataclasses.dataclass
+class StepResult:
+    step: Step
+    ok: bool
+    residual: Any
+
+    def residual_latex(self) -> str:
+        if isinstance(self.residual, str):
+            return r"\text{" + self.residual + "}"
+        return sp.latex(self.residual)
+
+
+@dataclasses.dataclass
+class ClaimResult:
+    """What the checker found for one claim and its twin."""
+
+    claim: Claim
+    steps: list
+    twin_steps: list
+    seconds: float
+
+    @property
+    def verified(self) -> bool:
+        return all(r.ok for r in self.steps)
+
+    @property
+    def twin_rejected(self) -> bool:
+        return not all(r.ok for r in self.twin_steps)
+
+    @property
+    def ok(self) -> bool:
+        return self.verified and self.twin_rejected
+
+    @property
+    def status(self) -> str:
+        if not self.verified:
+            return "FAILED"
+        if not self.twin_rejected:
+            return "TWIN ACCEPTED"
+        return "ok"
+
+    def first_failure(self):
+        return next((r for r in self.steps if not r.ok), None)
+
+    def twin_failure(self):
+        return next((r for r in self.twin_steps if not r.ok), None)
+
+
+def chain(lines, methods, reasons=None, hypotheses=(), latex=None):
+    """Steps for the chain ``lines[0] = lines[1] = ... = lines[-1]``.
+
+    Parameters
+    ----------
+    lines : sequence
+        The lines of the derivation (sympy expressions or matrices).
+    methods : str or sequence of str
+        The method of each ``=`` (one for all, or one per step).
+    reasons : sequence of str, optional
+        The reason of each ``=``.
+    hypotheses : tuple
+        Hypotheses shared by every step.
+    latex : sequence of str, optional
+        LaTeX for each line (defaults to ``sympy.latex``).
+
+    Returns
+    -------
+    list of Step
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x = sp.Symbol("x")
+    >>> steps = chain([(x + 1)**2, x**2 + 2*x + 1, 1 + x*(x + 2)], "expand")
+    >>> [check_step(s).ok for s in steps]
+    [True, True]
+    """
+    n = len(lines) - 1
+    if isinstance(methods, str):
+        methods = [methods] * n
+    reasons = list(reasons) if reasons is not None else [""] * n
+    if not (len(methods) == len(reasons) == n):
+        raise ValueError(
+            f"Expected {n} methods and reasons for {n + 1} lines, "
+            f"got {len(methods)} and {len(reasons)}."
+        )
+    steps = []
+    for k in range(n):
+        steps.append(
+            Step(
+                lines[k],
+                lines[k + 1],
+                methods[k],
+                reasons[k],
+                hypotheses=tuple(hypotheses),
+                lhs_latex=None if latex is None else latex[k],
+                rhs_latex=None if latex is None else latex[k + 1],
+            )
+        )
+    return steps
+
+
+def _is_matrix(obj) -> bool:
+    return isinstance(obj, sp.MatrixBase)
+
+
+# --------------------------------------------------------------------------- reduction
+
+
+def _linear_parts(arg):
+    """Coefficients of ``arg`` as a linear form in its symbols, plus the constant."""
+    arg = sp.expand(arg)
+    syms = sorted(arg.free_symbols, key=str)
+    coeffs = {}
+    for s in syms:
+        c = arg.coeff(s)
+        if c.free_symbols or not c.is_Rational:
+            raise ValueError(
+                f"Expected trigonometric arguments linear in the angles with rational "
+                f"coefficients, got {arg}."
+            )
+        coeffs[s] = c
+    const = arg.subs({s: 0 for s in syms})
+    return coeffs, const
+
+
+@functools.lru_cache(maxsize=4096)
+def _groebner(relations: tuple, gens: tuple):
+    return sp.groebner(list(relations), *gens, order="grevlex")
+
+
+def _polynomialize(exprs, hypotheses):
+    """Turn trig functions and square roots into variables with their relations.
+
+    Returns ``(polys, relations, back)`` where ``polys`` are the numerators of the
+    expressions, ``relations`` the polynomials assumed zero, and ``back`` a
+    substitution turning the new variables back into the original functions.
+    """
+    exprs = [sp.sympify(e) for e in exprs]
+    hypotheses = [sp.sympify(h) for h in hypotheses]
+    everything = exprs + hypotheses
+    trig_atoms = set()
+    for e in everything:
+        trig_atoms |= e.atoms(sp.sin, sp.cos, sp.tan)
+    back = {}
+    relations = []
+    if trig_atoms:
+        scale = {}
+        for atom in trig_atoms:
+            coeffs, _ = _linear_parts(atom.args[0])
+            for s, c in coeffs.items():
+                scale[s] = sp.ilcm(scale.get(s, 1), sp.Rational(c).q)
+        fresh = {s: sp.Dummy(f"{s}") for s in scale}
+        to_fresh = {s: scale[s] * fresh[s] for s in scale}
+        everything = [
+            sp.expand_trig(e.subs(to_fresh).rewrite(sp.tan, sp.sin) if e.has(sp.tan) else e.subs(to_fresh))
+            for e in everything
+        ]
+        everything = [sp.expand(e, trig=True) for e in everything]
+        sub = {}
+        for s, f in fresh.items():
+            S, C = sp.Dummy(f"S_{s}"), sp.Dummy(f"C_{s}")
+            sub[sp.sin(f)] = S
+            sub[sp.cos(f)] = C
+            relations.append(S**2 + C**2 - 1)
+            back[S] = sp.sin(s / scale[s])
+            back[C] = sp.cos(s / scale[s])
+        everything = [e.xreplace(sub) for e in everything]
+        leftover = set()
+        for e in everything:
+            leftover |= e.atoms(sp.sin, sp.cos)
+        if leftover:
+            raise ValueError(f"Could not polynomialize the trigonometric terms {leftover}.")
+    # square roots of rationals become variables r with r**2 = n (r > 0 is not needed
+    # for the identities that are checked)
+    roots = set()
+    for e in everything:
+        roots |= {a for a in e.atoms(sp.Pow) if a.exp.is_Rational and not a.exp.is_Integer and a.base.is_Rational}
+    for root in roots:
+        r = sp.Dummy("r")
+        q = root.exp.q
+        everything = [e.xreplace({root: r**root.exp.p}) for e in everything]
+        relations.append(r**q - root.base)
+        back[r] = root.base ** sp.Rational(1, q)
+    polys = []
+    for e in everything:
+        num, _ = sp.fraction(sp.together(e))
+        polys.append(sp.expand(num))
+    n = len(exprs)
+    return polys[:n], relations + polys[n:], back
+
+
+def reduce_residual(expr, hypotheses=(), trig=False):
+    """The remainder of ``expr`` modulo the ideal of ``hypotheses`` (and trig relations).
+
+    Parameters
+    ----------
+    expr : sympy expression
+    hypotheses : sequence of sympy expressions
+        Polynomials assumed to vanish.
+    trig : bool
+        Whether sines and cosines are to be turned into polynomial variables.
+
+    Returns
+    -------
+    sympy expression
+        Zero iff ``expr`` lies in the ideal (for polynomial input).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> a, b = sp.symbols("a b")
+    >>> reduce_residual(a**2 + b**2 - 1, [a**2 + b**2 - 1])
+    0
+    >>> t = sp.Symbol("t")
+    >>> reduce_residual(sp.sin(2*t) - 2*sp.sin(t)*sp.cos(t), trig=True)
+    0
+    """
+    if not trig:
+        if any(sp.sympify(e).has(sp.sin, sp.cos, sp.tan) for e in [expr, *hypotheses]):
+            trig = True
+    (poly,), relations, back = _polynomialize([expr], hypotheses)
+    if poly == 0:
+        return sp.S.Zero
+    relations = [r for r in relations if r != 0]
+    if not relations:
+        return poly
+    gens = set(poly.free_symbols)
+    for r in relations:
+        gens |= r.free_symbols
+    gens = tuple(sorted(gens, key=lambda g: (str(g), g.dummy_index if isinstance(g, sp.Dummy) else 0)))
+    G = _groebner(tuple(relations), gens)
+    _, rem = G.reduce(poly)
+    rem = sp.expand(rem)
+    if rem == 0:
+        return sp.S.Zero
+    return sp.factor(rem.xreplace(back))
+
+
+# ------------------------------------------------------------------------------ checks
+
+
+def _rewrites(a: Word, b: Word, rules) -> bool:
+    for u, v in rules:
+        for (x, y) in ((u, v), (v, u)):
+            # x.letters -> y.letters with sign factor x.sign * y.sign
+            factor = x.sign * y.sign
+            start = 0
+            while True:
+                pos = a.letters.find(x.letters, start)
+                if pos < 0:
+                    break
+                new = a.letters[:pos] + y.letters + a.letters[pos + len(x.letters):]
+                if new == b.letters and a.sign * factor == b.sign:
+                    return True
+                if not x.letters:  # the empty word occurs at every position
+                    if pos >= len(a.letters):
+                        break
+                start = pos + 1
+    return False
+
+
+def _scalar_residual(lhs, rhs, step: Step):
+    diff = sp.sympify(lhs) - sp.sympify(rhs)
+    if step.method == "trigsimp":
+        return sp.trigsimp(sp.expand(diff))
+    return reduce_residual(diff, step.hypotheses, trig=step.method == "trig substitution")
+
+
+def check_step(step: Step) -> StepResult:
+    """Run the step's decision procedure.
+
+    Returns
+    -------
+    StepResult
+        ``ok`` tells whether the step holds; ``residual`` is the reduced ``lhs - rhs``
+        (zero when it holds, except for ``"nonzero"`` steps), entrywise for matrices.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x = sp.Symbol("x")
+    >>> check_step(Step(x**2 - 1, (x - 1)*(x + 1))).ok
+    True
+    >>> r = check_step(Step(x**2 + 1, (x - 1)*(x + 1)))
+    >>> r.ok, r.residual
+    (False, 2)
+    """
+    if step.method == "rewriting":
+        ok = _rewrites(step.lhs, step.rhs, step.rules)
+        residual = 0 if ok else (
+            f"no single relation rewrites {step.lhs.latex()} into {step.rhs.latex()}"
+        )
+        return StepResult(step, ok, residual)
+    lhs, rhs = step.lhs, step.rhs
+    if _is_matrix(lhs) or _is_matrix(rhs):
+        lhs, rhs = sp.Matrix(lhs), sp.Matrix(rhs)
+        if lhs.shape != rhs.shape:
+            return StepResult(step, False, f"shapes {lhs.shape} and {rhs.shape} differ")
+        residual = sp.Matrix(lhs.shape[0], lhs.shape[1],
+                             [_scalar_residual(a, b, step) for a, b in zip(lhs, rhs)])
+        zero = all(e == 0 for e in residual)
+    else:
+        residual = _scalar_residual(lhs, rhs, step)
+        zero = residual == 0
+    ok = (not zero) if step.method == "nonzero" else zero
+    return StepResult(step, ok, residual)
+
+
+# ---------------------------------------------------------------------------- registry
+
+_BUILDERS: dict[str, tuple[str, Callable[[], Claim]]] = {}
+
+
+def claim(label: str, chapter: str):
+    """Register a function that builds the claim ``label`` of ``chapter``."""
+
+    def register(builder):
+        if label in _BUILDERS:
+            raise ValueError(f"Duplicate claim label {label!r}.")
+        _BUILDERS[label] = (chapter, builder)
+        return builder
+
+    return register
+
+
+@functools.lru_cache(maxsize=None)
+def build(label: str) -> Claim:
+    if label not in _BUILDERS:
+        raise ValueError(
+            f"Unknown claim label {label!r}; known labels: {', '.join(_BUILDERS)}."
+        )
+    result = _BUILDERS[label][1]()
+    if result.label != label:
+        raise ValueError(f"Builder for {label!r} returned claim {result.label!r}.")
+    return result
+
+
+@functools.lru_cache(maxsize=None)
+def run(label: str) -> ClaimResult:
+    """Build and check the claim ``label`` and its twin (cached)."""
+    start = time.perf_counter()
+    c = build(label)
+    steps = [check_step(s) for s in c.steps]
+    twin = [check_step(s) for s in c.twin.steps]
+    return ClaimResult(c, steps, twin, time.perf_counter() - start)

@@ -1,0 +1,156 @@
+"""Chapter 2 (algebra): Hamilton's relations, the product, conjugate and norm."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from quatbook.proofs import lecture as L
+from quatbook.proofs import symbolic as Q
+from quatbook.proofs._core import Claim, Step, Twin, Word, chain, claim
+
+p, q = Q.quaternion("p"), Q.quaternion("q")
+E = {"1": sp.Integer(1), "i": sp.Symbol(r"\mathbf{i}"), "j": sp.Symbol(r"\mathbf{j}"),
+     "k": sp.Symbol(r"\mathbf{k}")}
+UNIT_Q = {u: Q.unit_vector(Word(1, u if u != "1" else "")) for u in Q.UNITS}
+
+
+def _word_value(word: Word):
+    return word.sign * E[word.letters or "1"]
+
+
+def _printed_value(entry: str):
+    sign = -1 if entry.startswith("-") else 1
+    return sign * E[entry.lstrip("-")]
+
+
+def table_matrix(values):
+    """The table as a 4x4 matrix over the symbols 1, i, j, k (row * column)."""
+    return sp.Matrix(4, 4, [values(a, b) for a in Q.UNITS for b in Q.UNITS])
+
+
+def _derivation_steps(name, words, known):
+    return [
+        Step(a, b, "rewriting", f"derive {name}", rules=tuple(known))
+        for a, b in zip(words, words[1:])
+    ]
+
+
+@claim("thm-multiplication-table", "algebra")
+def _multiplication_table():
+    known = list(Q.HAMILTON_RELATIONS)
+    steps = []
+    for name in Q.DERIVATION_ORDER:
+        words = Q.TABLE_DERIVATIONS[name]
+        steps += _derivation_steps(name, words, known)
+        known.append((Word(1, name), words[-1]))
+    derived = table_matrix(lambda a, b: _word_value(Q.TABLE[a, b]))
+    printed = table_matrix(lambda a, b: _printed_value(L.PRINTED_TABLE[a, b]))
+    steps.append(Step(derived, printed, "expand", "the derived table is the printed one",
+                      lhs_latex=r"\text{derived table}", rhs_latex=sp.latex(printed)))
+    # the product assembled from the table: ij and ji as 4-vectors
+    wrong_known = list(Q.HAMILTON_RELATIONS) + [(Word(1, "ij"), Word(1, "k")),
+                                                 (Word(1, "jk"), Word(1, "i"))]
+    return Claim(
+        "thm-multiplication-table", "algebra",
+        "the products of 1, i, j, k follow from i² = j² = k² = ijk = -1 and associativity",
+        r"\mathbf{i}^2=\mathbf{j}^2=\mathbf{k}^2=\mathbf{i}\mathbf{j}\mathbf{k}=-1 \implies "
+        r"\mathbf{i}\mathbf{j}=\mathbf{k},\ \mathbf{j}\mathbf{k}=\mathbf{i},\ "
+        r"\mathbf{k}\mathbf{i}=\mathbf{j},\ \mathbf{j}\mathbf{i}=-\mathbf{k},\ "
+        r"\mathbf{k}\mathbf{j}=-\mathbf{i},\ \mathbf{i}\mathbf{k}=-\mathbf{j}",
+        steps,
+        Twin("ji = k, losing the sign of j² = -1",
+             [Step(Word(1, "ji"), Word(1, "jjk"), "rewriting", "i = jk", rules=tuple(wrong_known)),
+              Step(Word(1, "jjk"), Word(1, "k"), "rewriting", "j² = -1 (sign lost)",
+                   rules=tuple(wrong_known))]),
+    )
+
+
+@claim("prop-product-components", "algebra")
+def _product_components():
+    lhs = sum((p[a] * q[b] * E[Q.UNITS[a]] * E[Q.UNITS[b]] for a in range(4) for b in range(4)),
+              sp.S.Zero)
+    by_table = Q.qmul(p, q)
+    return Claim(
+        "prop-product-components", "algebra",
+        "the lecture's componentwise product follows from the table by bilinearity",
+        r"q_1 q_2 = (s_1s_2 - x_1x_2 - y_1y_2 - z_1z_2) + (s_1x_2 + s_2x_1 + y_1z_2 - y_2z_1)\mathbf{i}"
+        r" + (s_1y_2 + s_2y_1 + x_2z_1 - x_1z_2)\mathbf{j} + (s_1z_2 + s_2z_1 + x_1y_2 - x_2y_1)\mathbf{k}",
+        [
+            Step(by_table, L.product_components(p, q), "expand",
+                 "expand the 16 products e_a e_b by the table and collect",
+                 lhs_latex=r"\textstyle\sum_{a,b} p_a q_b\, e_a e_b = " + sp.latex(sp.expand(lhs)),
+                 rhs_latex=sp.latex(L.product_components(p, q).T) + r"^{\mathsf T}"),
+        ],
+        Twin("the printed components with the factors' order swapped (q2 q1)",
+             [Step(by_table, L.product_components(q, p), "expand", "collect")]),
+    )
+
+
+@claim("prop-product-scalar-vector", "algebra")
+def _product_scalar_vector():
+    pq_sv = L.product_scalar_vector(p, q)
+    wrong = Q.from_scalar_vector(pq_sv[0], Q.vec(pq_sv) - 2 * Q.cross(Q.vec(p), Q.vec(q)))
+    return Claim(
+        "prop-product-scalar-vector", "algebra",
+        "the product in scalar-vector form",
+        r"(s_1, \mathbf v_1)(s_2, \mathbf v_2) = (s_1 s_2 - \mathbf v_1\cdot\mathbf v_2,\ "
+        r"\mathbf v_1\times\mathbf v_2 + s_1\mathbf v_2 + s_2\mathbf v_1)",
+        [
+            Step(L.product_components(p, q), pq_sv, "expand",
+                 "write out dot and cross products componentwise"),
+        ],
+        Twin("the cross product with the wrong sign, v2 x v1",
+             [Step(L.product_components(p, q), wrong, "expand", "componentwise")]),
+    )
+
+
+@claim("prop-noncommutative", "algebra")
+def _noncommutative():
+    i, j = UNIT_Q["i"], UNIT_Q["j"]
+    return Claim(
+        "prop-noncommutative", "algebra",
+        "quaternion multiplication is not commutative",
+        r"pq - qp = (0,\ 2\,\mathbf v_p\times\mathbf v_q),\qquad \mathbf{i}\mathbf{j} \neq \mathbf{j}\mathbf{i}",
+        [
+            Step(Q.qmul(p, q) - Q.qmul(q, p), Q.pure(2 * Q.cross(Q.vec(p), Q.vec(q))), "expand",
+                 "the commutator is twice the cross product", lhs_latex="pq - qp"),
+            Step(Q.qmul(i, j), Q.qmul(j, i), "nonzero", "ij = k but ji = -k",
+                 lhs_latex=r"\mathbf{i}\mathbf{j}", rhs_latex=r"\mathbf{j}\mathbf{i}"),
+        ],
+        Twin("pq = qp",
+             [Step(Q.qmul(p, q), Q.qmul(q, p), "expand", "commutativity",
+                   lhs_latex="pq", rhs_latex="qp")]),
+    )
+
+
+@claim("prop-conjugate-product", "algebra")
+def _conjugate_product():
+    return Claim(
+        "prop-conjugate-product", "algebra",
+        "the conjugate of a product is the product of the conjugates in reverse order",
+        r"\overline{pq} = \bar q\,\bar p",
+        [Step(Q.qconj(Q.qmul(p, q)), Q.qmul(Q.qconj(q), Q.qconj(p)), "expand", "componentwise",
+              lhs_latex=r"\overline{pq}", rhs_latex=r"\bar q\,\bar p")],
+        Twin("the same order: conj(pq) = conj(p) conj(q)",
+             [Step(Q.qconj(Q.qmul(p, q)), Q.qmul(Q.qconj(p), Q.qconj(q)), "expand",
+                   "componentwise", lhs_latex=r"\overline{pq}", rhs_latex=r"\bar p\,\bar q")]),
+    )
+
+
+@claim("prop-norm-conjugate", "algebra")
+def _norm_conjugate():
+    n2 = Q.qnorm2(q)
+    return Claim(
+        "prop-norm-conjugate", "algebra",
+        "q times its conjugate is the squared norm",
+        r"q\bar q = \bar q q = \|q\|^2 = s^2 + x^2 + y^2 + z^2",
+        [
+            Step(Q.qmul(q, Q.qconj(q)), sp.Matrix([n2, 0, 0, 0]), "expand", "componentwise",
+                 lhs_latex=r"q\bar q"),
+            Step(Q.qmul(Q.qconj(q), q), sp.Matrix([n2, 0, 0, 0]), "expand", "componentwise",
+                 lhs_latex=r"\bar q q"),
+        ],
+        Twin("q q = ‖q‖² (conjugate forgotten)",
+             [Step(Q.qmul(q, q), sp.Matrix([n2, 0, 0, 0]), "expand", "componentwise",
+                   lhs_latex="qq")]),
+    )

@@ -1,0 +1,1 @@
+"""Chapter: double_cover."""

@@ -1,0 +1,71 @@
+"""The lecture's formulas that fail as printed, computed from the ledger's twins."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from quatbook.proofs import lecture as L
+from quatbook.proofs._core import Step, StepResult, Twin, _BUILDERS, check_step, run
+
+
+def _notation_check():
+    """Line 43: the pair is printed as (a, v) but the sentence declares s ∈ R."""
+    pair = set(L.DEFINITION_PAIR_SYMBOLS)
+    declared = L.DEFINITION_DECLARED_SCALAR
+    ok = declared in pair
+    return StepResult(
+        Step(sp.Symbol("s"), sp.Symbol("a"), "expand", "the declared scalar names the pair's first entry"),
+        ok,
+        0 if ok else f"s is not among the printed symbols {sorted(map(str, pair))}",
+    )
+
+
+def errata():
+    """The lecture's formulas that fail verification as printed.
+
+    Each entry is computed by running the checker on the printed formula (the claim's
+    negative twin, for twins taken from the lecture), not typed in.
+
+    Returns
+    -------
+    list of dict
+        Keys ``label``, ``where``, ``printed`` (LaTeX), ``check`` (the failed step),
+        ``residual`` (LaTeX), ``corrected`` (LaTeX).
+
+    Examples
+    --------
+    >>> labels = [e["label"] for e in errata()]
+    >>> "thm-real-matrix-form" in labels
+    True
+    """
+    entries = []
+    note = _notation_check()
+    if not note.ok:
+        entries.append({
+            "label": "def-quaternion",
+            "where": "slide 'Kvaterniony - definice' (line 43), the notation q = (a, v)",
+            "printed": r"q = a + b\mathbf i + c\mathbf j + d\mathbf k = (a, \mathbf v),"
+                       r"\ \text{kde } s \in \mathbb R",
+            "check": "the scalar declared (s) appears in the printed pair (a, v)",
+            "residual": note.residual_latex(),
+            "corrected": r"q = s + x\mathbf i + y\mathbf j + z\mathbf k = (s, \mathbf v),"
+                         r"\ s\in\mathbb R,\ \mathbf v = (x, y, z)",
+        })
+    for label, (_, _) in _BUILDERS.items():
+        result = run(label)
+        twin = result.claim.twin
+        if twin.source != "lecture":
+            continue
+        bad = result.twin_failure()
+        if bad is None:
+            continue
+        entries.append({
+            "label": label,
+            "where": twin.where,
+            "printed": twin.printed,
+            "check": (bad.step.reason or "") + f" [{bad.step.method}]",
+            "residual": bad.residual_latex() if len(bad.residual_latex()) < 800
+            else r"\neq 0\ \text{(long)}",
+            "corrected": twin.corrected,
+        })
+    return entries

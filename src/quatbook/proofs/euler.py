@@ -1,0 +1,102 @@
+"""Chapter 1 (euler): the lecture's Euler-angle matrix R(α, β, γ)."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from quatbook.proofs import lecture as L
+from quatbook.proofs._core import Claim, Step, Twin, claim
+
+alpha, beta, gamma, t = sp.symbols("alpha beta gamma t", real=True)
+TRIG = "trig substitution"
+
+
+def lock_matrix(phi, sign=1):
+    """``R(α, ±π/2, γ)`` written as a function of one angle ``phi`` (sign = ±1)."""
+    s, c = sp.sin(phi), sp.cos(phi)
+    return sp.Matrix([[0, s, -sign * c], [0, c, sign * s], [sign, 0, 0]])
+
+
+def jacobian(alpha=alpha, beta=beta, gamma=gamma):
+    """The 9x3 Jacobian of (α, β, γ) -> the entries of R(α, β, γ), row by row."""
+    R = L.euler_matrix(alpha, beta, gamma)
+    return sp.Matrix([list(R.diff(x)) for x in (alpha, beta, gamma)]).T
+
+
+@claim("prop-euler-matrix-rotation", "euler")
+def _euler_matrix_rotation():
+    R = L.euler_matrix(alpha, beta, gamma)
+    A, B, C = L.euler_factors(alpha, beta, gamma)
+    wrong_B = sp.Matrix(B)
+    wrong_B[2, 0] = -wrong_B[2, 0]
+    Rw = A * wrong_B * C
+    return Claim(
+        "prop-euler-matrix-rotation", "euler",
+        "the lecture's R(α, β, γ) is a rotation matrix",
+        r"R(\alpha,\beta,\gamma)^{\mathsf T} R(\alpha,\beta,\gamma) = I,\quad \det R(\alpha,\beta,\gamma) = 1",
+        [
+            Step(R.T * R, sp.eye(3), TRIG, "R^T R = I entry by entry",
+                 lhs_latex=r"R^{\mathsf T}R"),
+            Step(R.det(), 1, TRIG, "det R = 1", lhs_latex=r"\det R"),
+        ],
+        Twin("a sign slip in the middle factor: entry (3,1) printed as -sin β",
+             [Step(Rw.T * Rw, sp.eye(3), TRIG, "R^T R = I", lhs_latex=r"R^{\mathsf T}R"),
+              Step(Rw.det(), 1, TRIG, "det R = 1", lhs_latex=r"\det R")]),
+    )
+
+
+@claim("thm-gimbal-lock", "euler")
+def _gimbal_lock():
+    up = L.euler_matrix(alpha, sp.pi / 2, gamma)
+    down = L.euler_matrix(alpha, -sp.pi / 2, gamma)
+    return Claim(
+        "thm-gimbal-lock", "euler",
+        "at β = ±π/2 the matrix depends only on α ± γ",
+        r"R(\alpha, \tfrac{\pi}{2}, \gamma) = F_{+}(\alpha+\gamma),\quad "
+        r"R(\alpha, -\tfrac{\pi}{2}, \gamma) = F_{-}(\alpha-\gamma)",
+        [
+            Step(up, lock_matrix(alpha + gamma, 1), TRIG, "β = π/2: only α + γ occurs",
+                 lhs_latex=r"R(\alpha, \tfrac{\pi}{2}, \gamma)"),
+            Step(L.euler_matrix(alpha + t, sp.pi / 2, gamma - t), up, TRIG,
+                 "so (α + t, γ - t) gives the same matrix for every t",
+                 lhs_latex=r"R(\alpha + t, \tfrac{\pi}{2}, \gamma - t)",
+                 rhs_latex=r"R(\alpha, \tfrac{\pi}{2}, \gamma)"),
+            Step(down, lock_matrix(alpha - gamma, -1), TRIG, "β = -π/2: only α - γ occurs",
+                 lhs_latex=r"R(\alpha, -\tfrac{\pi}{2}, \gamma)"),
+            Step(L.euler_matrix(alpha + t, -sp.pi / 2, gamma + t), down, TRIG,
+                 "so (α + t, γ + t) gives the same matrix for every t",
+                 lhs_latex=r"R(\alpha + t, -\tfrac{\pi}{2}, \gamma + t)",
+                 rhs_latex=r"R(\alpha, -\tfrac{\pi}{2}, \gamma)"),
+        ],
+        Twin("the signs swapped: α - γ at β = π/2",
+             [Step(up, lock_matrix(alpha - gamma, 1), TRIG, "β = π/2",
+                   lhs_latex=r"R(\alpha, \tfrac{\pi}{2}, \gamma)")]),
+    )
+
+
+@claim("thm-euler-jacobian-rank", "euler")
+def _jacobian_rank():
+    J = jacobian()
+    gram = J.T * J
+    sb = sp.sin(beta)
+    expected = sp.Matrix([[2, 0, 2 * sb], [0, 2, 0], [2 * sb, 0, 2]])
+    J0 = J.subs(beta, sp.pi / 2)
+    gram2 = (J0[:, :2].T * J0[:, :2]).det()
+    return Claim(
+        "thm-euler-jacobian-rank", "euler",
+        "the Jacobian of (α, β, γ) -> R loses rank exactly where cos β = 0",
+        r"\operatorname{rank} \frac{\partial R}{\partial(\alpha,\beta,\gamma)} < 3 "
+        r"\iff \cos\beta = 0",
+        [
+            Step(gram, expected, TRIG, "Gram matrix of the three partial derivatives",
+                 lhs_latex=r"J^{\mathsf T}J"),
+            Step(gram.det(), 8 * sp.cos(beta) ** 2, TRIG,
+                 "rank J < 3 iff det(J^T J) = 0 (Cauchy-Binet), i.e. iff cos β = 0",
+                 lhs_latex=r"\det J^{\mathsf T}J"),
+            Step(gram2, 0, "nonzero", "at β = π/2 the α- and β-columns stay independent: rank 2",
+                 lhs_latex=r"\det (J_{\alpha\beta}^{\mathsf T} J_{\alpha\beta})\big|_{\beta=\pi/2}"),
+        ],
+        Twin("the rank drops where sin β = 0",
+             [Step(gram.det(), 8 * sp.sin(beta) ** 2, TRIG, "det(J^T J)",
+                   lhs_latex=r"\det J^{\mathsf T}J")]),
+    )

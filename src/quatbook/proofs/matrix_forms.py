@@ -1,0 +1,199 @@
+"""Chapter 3 (matrix_forms): complex and real matrix forms, norm, inverse, unit group."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from quatbook.proofs import lecture as L
+from quatbook.proofs import symbolic as Q
+from quatbook.proofs._core import Claim, Step, Twin, claim
+
+p, q, r = Q.quaternion("p"), Q.quaternion("q"), Q.quaternion("r")
+ONE, I_, J_, K_ = (sp.Matrix(v) for v in ([1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]))
+
+
+def corrected_real_matrix(q):
+    """The 4x4 real form obtained from ``[[g, h], [-h̄, ḡ]]`` by writing each complex
+    entry ``a + bi`` as the real block ``[[a, -b], [b, a]]``: the printed matrix with
+    ``y`` and ``z`` exchanged."""
+    s, x, y, z = q
+    return sp.Matrix([
+        [s, -x, y, -z],
+        [x, s, z, y],
+        [-y, -z, s, x],
+        [z, -y, -x, s],
+    ])
+
+
+def realify(M):
+    """Replace each complex entry a + bi of M by [[a, -b], [b, a]]."""
+    rows = []
+    for i in range(M.rows):
+        top, bottom = [], []
+        for j in range(M.cols):
+            a, b = sp.re(M[i, j]), sp.im(M[i, j])
+            top += [a, -b]
+            bottom += [b, a]
+        rows += [top, bottom]
+    return sp.Matrix(rows)
+
+
+@claim("thm-complex-matrix-form", "matrix_forms")
+def _complex_form():
+    U = L.COMPLEX_UNITS
+    s, x, y, z = q
+    M = L.complex_matrix
+    return Claim(
+        "thm-complex-matrix-form", "matrix_forms",
+        "the lecture's complex 2x2 matrices give an algebra homomorphism",
+        r"M(q) = \begin{pmatrix} g & h \\ -\bar h & \bar g\end{pmatrix},\ "
+        r"g = s + x i,\ h = y + z i:\quad M(pq) = M(p)M(q)",
+        [
+            Step(U["i"] ** 2, -U["1"], "expand", "i² = -1", lhs_latex=r"M(\mathbf i)^2"),
+            Step(U["j"] ** 2, -U["1"], "expand", "j² = -1", lhs_latex=r"M(\mathbf j)^2"),
+            Step(U["k"] ** 2, -U["1"], "expand", "k² = -1", lhs_latex=r"M(\mathbf k)^2"),
+            Step(U["i"] * U["j"] * U["k"], -U["1"], "expand", "ijk = -1",
+                 lhs_latex=r"M(\mathbf i)M(\mathbf j)M(\mathbf k)"),
+            Step(M(q), s * U["1"] + x * U["i"] + y * U["j"] + z * U["k"], "expand",
+                 "the printed form is s·1 + x·i + y·j + z·k in the printed units",
+                 lhs_latex=sp.latex(M(q))),
+            Step(M(p) * M(q), M(Q.qmul(p, q)), "expand", "hence multiplicative",
+                 lhs_latex="M(p)M(q)", rhs_latex="M(pq)"),
+            Step(M(p) + M(q), M(p + q), "expand", "and additive",
+                 lhs_latex="M(p)+M(q)", rhs_latex="M(p+q)"),
+        ],
+        Twin("the order reversed: M(p)M(q) = M(qp)",
+             [Step(M(p) * M(q), M(Q.qmul(q, p)), "expand", "multiplicative",
+                   lhs_latex="M(p)M(q)", rhs_latex="M(qp)")]),
+    )
+
+
+@claim("thm-real-matrix-form", "matrix_forms")
+def _real_form():
+    P = L.real_matrix
+    C = corrected_real_matrix
+    return Claim(
+        "thm-real-matrix-form", "matrix_forms",
+        "the real 4x4 form (corrected) is an algebra homomorphism; the printed one reverses products",
+        r"N(q) = " + sp.latex(C(q)) + r":\quad N(pq) = N(p)N(q)",
+        [
+            Step(realify(L.complex_matrix(q)), C(q), "expand",
+                 "write each complex entry a + bi of [[g, h], [-h̄, ḡ]] as [[a, -b], [b, a]]",
+                 lhs_latex=r"\operatorname{real}\begin{pmatrix} g & h \\ -\bar h & \bar g\end{pmatrix}"),
+            Step(C(p) * C(q), C(Q.qmul(p, q)), "expand", "multiplicative",
+                 lhs_latex="N(p)N(q)", rhs_latex="N(pq)"),
+            Step(C(ONE), sp.eye(4), "expand", "unital", lhs_latex=r"N(1)"),
+            Step(P(p) * P(q), P(Q.qmul(q, p)), "expand",
+                 "the printed matrix M reverses products: an anti-homomorphism",
+                 lhs_latex="M(p)M(q)", rhs_latex="M(qp)"),
+            Step(P(I_) * P(J_), -P(K_), "expand", "in particular",
+                 lhs_latex=r"M(\mathbf i)M(\mathbf j)", rhs_latex=r"-M(\mathbf k)"),
+        ],
+        Twin("the matrix as printed in the lecture is multiplicative",
+             [Step(P(I_) * P(J_), P(K_), "expand", "ij = k",
+                   lhs_latex=r"M(\mathbf i)M(\mathbf j)", rhs_latex=r"M(\mathbf k)"),
+              Step(P(p) * P(q), P(Q.qmul(p, q)), "expand", "multiplicative",
+                   lhs_latex="M(p)M(q)", rhs_latex="M(pq)")],
+             source="lecture",
+             where="slide 'Maticové zápisy kvaternionů' (line 80), the 4x4 real matrix",
+             printed=sp.latex(P(q)),
+             corrected=sp.latex(C(q))),
+    )
+
+
+@claim("prop-norm-multiplicative", "matrix_forms")
+def _norm_multiplicative():
+    return Claim(
+        "prop-norm-multiplicative", "matrix_forms",
+        "the norm is multiplicative",
+        r"\|pq\| = \|p\|\,\|q\|",
+        [
+            Step(Q.qnorm2(Q.qmul(p, q)), Q.qnorm2(p) * Q.qnorm2(q), "expand",
+                 "squared norms (Euler's four-square identity)",
+                 lhs_latex=r"\|pq\|^2", rhs_latex=r"\|p\|^2\|q\|^2"),
+            Step(sp.Matrix([Q.qnorm2(p) * Q.qnorm2(q), 0, 0, 0]),
+                 Q.qmul(Q.qmul(p, Q.qmul(q, Q.qconj(q))), Q.qconj(p)), "expand",
+                 "the same via conjugates: pq conj(pq) = p (q q̄) p̄",
+                 lhs_latex=r"\|p\|^2\|q\|^2", rhs_latex=r"p\,(q\bar q)\,\bar p"),
+        ],
+        Twin("the norm is additive", [
+            Step(Q.qnorm2(p + q), Q.qnorm2(p) + Q.qnorm2(q), "expand", "squared norms",
+                 lhs_latex=r"\|p+q\|^2", rhs_latex=r"\|p\|^2+\|q\|^2")]),
+    )
+
+
+@claim("prop-inverse", "matrix_forms")
+def _inverse():
+    inv = L.inverse(q)
+    return Claim(
+        "prop-inverse", "matrix_forms",
+        "the inverse of a nonzero quaternion is its conjugate over the squared norm",
+        r"q^{-1} = \frac{\bar q}{\|q\|^2}:\quad q\,q^{-1} = q^{-1}q = 1",
+        [
+            Step(Q.qmul(q, inv), ONE, "expand", "right inverse (q ≠ 0)",
+                 lhs_latex=r"q\,\frac{\bar q}{\|q\|^2}", rhs_latex="1"),
+            Step(Q.qmul(inv, q), ONE, "expand", "left inverse",
+                 lhs_latex=r"\frac{\bar q}{\|q\|^2}\,q", rhs_latex="1"),
+        ],
+        Twin("dividing by the norm instead of its square", [
+            Step(Q.qmul(q, Q.qconj(q) / sp.sqrt(Q.qnorm2(q))), ONE, "expand", "right inverse",
+                 lhs_latex=r"q\,\frac{\bar q}{\|q\|}", rhs_latex="1")]),
+    )
+
+
+@claim("thm-unit-group", "matrix_forms")
+def _unit_group():
+    hp, hq = Q.qnorm2(p) - 1, Q.qnorm2(q) - 1
+    return Claim(
+        "thm-unit-group", "matrix_forms",
+        "unit quaternions form a group under multiplication, with inverse the conjugate",
+        r"p, q \in \mathbb H_1 \implies pq \in \mathbb H_1,\ q^{-1} = \bar q \in \mathbb H_1",
+        [
+            Step(Q.qnorm2(Q.qmul(p, q)), 1, "Groebner", "closed under products",
+                 hypotheses=(hp, hq), lhs_latex=r"\|pq\|^2"),
+            Step(Q.qnorm2(ONE), 1, "expand", "contains 1", lhs_latex=r"\|1\|^2"),
+            Step(Q.qmul(q, Q.qconj(q)), ONE, "Groebner", "the inverse is the conjugate",
+                 hypotheses=(hq,), lhs_latex=r"q\bar q"),
+            Step(Q.qnorm2(Q.qconj(q)), 1, "Groebner", "and it is a unit",
+                 hypotheses=(hq,), lhs_latex=r"\|\bar q\|^2"),
+            Step(Q.qmul(Q.qmul(p, q), r), Q.qmul(p, Q.qmul(q, r)), "expand", "associative",
+                 lhs_latex="(pq)r", rhs_latex="p(qr)"),
+        ],
+        Twin("closed under addition", [
+            Step(Q.qnorm2(p + q), 1, "Groebner", "closed under sums", hypotheses=(hp, hq),
+                 lhs_latex=r"\|p+q\|^2")]),
+    )
+
+
+@claim("prop-polar-form", "matrix_forms")
+def _polar_form():
+    alpha = sp.Symbol("alpha", real=True)
+    n = Q.vector3("n")
+    s = q[0]
+    v = Q.vec(q)
+    nu = sp.Symbol("nu", positive=True)  # |v|
+    hn = Q.dot(n, n) - 1
+    hq = Q.qnorm2(q) - 1
+    polar = L.polar_form(alpha, n)
+    return Claim(
+        "prop-polar-form", "matrix_forms",
+        "every unit quaternion is (cos α, n sin α) with n a unit vector and α in [0, π]",
+        r"\|q\| = 1 \iff q = (\cos\alpha,\ \mathbf n\sin\alpha),\ \|\mathbf n\| = 1,\ \alpha\in[0,\pi]",
+        [
+            Step(Q.qnorm2(polar), 1, "trig substitution", "the polar form is a unit",
+                 hypotheses=(hn,), lhs_latex=r"\|(\cos\alpha, \mathbf n\sin\alpha)\|^2"),
+            Step(1 - s**2, Q.dot(v, v), "Groebner",
+                 "for a unit q, α = arccos s ∈ [0, π] has sin α = sqrt(1 - s²) = |v| = ν ≥ 0",
+                 hypotheses=(hq,), lhs_latex=r"\sin^2\alpha = 1 - s^2",
+                 rhs_latex=r"\mathbf v\cdot\mathbf v = \nu^2"),
+            Step(Q.dot(v / nu, v / nu), 1, "Groebner", "n = v/ν is a unit vector (v ≠ 0)",
+                 hypotheses=(nu**2 - Q.dot(v, v),), lhs_latex=r"\|\mathbf v/\nu\|^2"),
+            Step(Q.from_scalar_vector(s, (v / nu) * nu), q, "expand",
+                 "(cos α, n sin α) = (s, (v/ν) ν) = q; for v = 0 any n will do",
+                 lhs_latex=r"(\cos\alpha, \mathbf n \sin\alpha)"),
+        ],
+        Twin("(cos α, n cos α) is a unit", [
+            Step(Q.qnorm2(Q.from_scalar_vector(sp.cos(alpha), n * sp.cos(alpha))), 1,
+                 "trig substitution", "norm", hypotheses=(hn,),
+                 lhs_latex=r"\|(\cos\alpha, \mathbf n\cos\alpha)\|^2")]),
+    )
