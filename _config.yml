@@ -69,6 +69,7 @@ sphinx:
     mathjax_path: "mathjax/tex-chtml.js"
     html_show_sourcelink: true
     nb_merge_streams: true
+    nb_execution_show_tb: true
     suppress_warnings: []
     bibtex_reference_style: author_year
     autodoc_typehints: none

@@ -26,7 +26,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--solutions", choices=["show", "hide"], default="show",
                         help="'hide' builds the student edition: no solution in the HTML")
     parser.add_argument("--page", help="build only book/<PAGE>.md (a chapter being written)")
-    parser.add_argument("--output", type=Path, help="build directory (default: _build)")
+    parser.add_argument("--output", type=Path, help="build directory (default: <root>/_build)")
+    parser.add_argument("--root", type=Path, default=ROOT,
+                        help="book root holding _config.yml and _toc.yml (default: this repository)")
     args = parser.parse_args(argv)
 
     os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
@@ -37,10 +39,11 @@ def main(argv: list[str] | None = None) -> int:
     overrides: dict[str, object] = {}
     if args.solutions == "hide":
         overrides["hide_solutions"] = True
-    toc = ROOT / "_toc.yml"
+    root = args.root.resolve()
+    toc = root / "_toc.yml"
     strict = True
     if args.page:
-        page = ROOT / "book" / f"{args.page}.md"
+        page = root / "book" / f"{args.page}.md"
         if not page.is_file():
             parser.error(f"Expected --page to name a chapter file book/<PAGE>.md, got {args.page!r}.")
         tmp = Path(tempfile.mkdtemp(prefix=f"toc-{args.page}-"))
@@ -50,13 +53,13 @@ def main(argv: list[str] | None = None) -> int:
     overrides["external_toc_path"] = toc.as_posix()
     overrides["latex_individualpages"] = False
 
-    out = (args.output or ROOT / "_build").resolve()
+    out = (args.output or root / "_build").resolve()
     result = build_sphinx(
-        ROOT,
+        root,
         out / "html",
         use_external_toc=True,
         noconfig=True,
-        path_config=str(ROOT / "_config.yml"),
+        path_config=str(root / "_config.yml"),
         confoverrides=overrides,
         builder="html",
         warningiserror=strict,
