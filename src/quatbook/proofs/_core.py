@@ -80,6 +80,8 @@ class Step:
         Polynomials assumed to vanish (e.g. ``s**2 + x**2 + y**2 + z**2 - 1``).
     rules : tuple of (Word, Word)
         For ``"rewriting"``: the relations that may be applied (either direction).
+    subs : tuple of (old, new)
+        A substitution applied to ``lhs`` before the check (e.g. ``s = cos α``).
     latex : str, optional
         How to print the step; by default the two sides are printed with sympy.
     """
@@ -93,6 +95,7 @@ class Step:
     latex: str | None = None
     lhs_latex: str | None = None
     rhs_latex: str | None = None
+    subs: tuple = ()  # (old, new) pairs applied to lhs before the check (a substitution step)
 
     def __post_init__(self):
         if self.method not in METHODS:
@@ -361,7 +364,7 @@ def reduce_residual(expr, hypotheses=(), trig=False):
         return sp.S.Zero
     relations = [r for r in relations if r != 0]
     if not relations:
-        return poly
+        return sp.factor(poly.xreplace(back)) if back else sp.factor(poly)
     gens = set(poly.free_symbols)
     for r in relations:
         gens |= r.free_symbols
@@ -430,6 +433,8 @@ def check_step(step: Step) -> StepResult:
         )
         return StepResult(step, ok, residual)
     lhs, rhs = step.lhs, step.rhs
+    if step.subs:
+        lhs = lhs.xreplace(dict(step.subs)) if _is_matrix(lhs) else sp.sympify(lhs).xreplace(dict(step.subs))
     if _is_matrix(lhs) or _is_matrix(rhs):
         lhs, rhs = sp.Matrix(lhs), sp.Matrix(rhs)
         if lhs.shape != rhs.shape:

@@ -1,1 +1,251 @@
-"""Chapter: rotation."""
+"""Chapter 4 (rotation): Rodrigues' formula and r -> q r q̄."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from quatbook.proofs import lecture as L
+from quatbook.proofs import symbolic as Q
+from quatbook.proofs._core import Claim, Step, Twin, chain, claim
+
+TRIG = "trig substitution"
+r, n, v = Q.vector3("r"), Q.vector3("n"), Q.vector3("v")
+v1, v2, v3 = Q.vector3("a"), Q.vector3("b"), Q.vector3("c")
+s = sp.Symbol("s", real=True)
+theta, alpha, phi = sp.symbols("theta alpha phi", real=True)
+UNIT_N = Q.dot(n, n) - 1
+
+B = r"\mathbf"
+
+
+@claim("lem-triple-product", "rotation")
+def _triple_product():
+    return Claim(
+        "lem-triple-product", "rotation",
+        "the double cross product",
+        r"\mathbf v_1\times(\mathbf v_2\times\mathbf v_3) = (\mathbf v_1\cdot\mathbf v_3)\mathbf v_2"
+        r" - (\mathbf v_1\cdot\mathbf v_2)\mathbf v_3",
+        [Step(L.triple_product_lhs(v1, v2, v3), L.triple_product_rhs(v1, v2, v3), "expand",
+              "componentwise",
+              lhs_latex=r"\mathbf v_1\times(\mathbf v_2\times\mathbf v_3)",
+              rhs_latex=r"(\mathbf v_1\cdot\mathbf v_3)\mathbf v_2 - (\mathbf v_1\cdot\mathbf v_2)\mathbf v_3")],
+        Twin("the cross product treated as associative",
+             [Step(L.triple_product_lhs(v1, v2, v3), Q.cross(Q.cross(v1, v2), v3), "expand",
+                   "componentwise",
+                   lhs_latex=r"\mathbf v_1\times(\mathbf v_2\times\mathbf v_3)",
+                   rhs_latex=r"(\mathbf v_1\times\mathbf v_2)\times\mathbf v_3")]),
+    )
+
+
+def _rodrigues_chain(sign=1):
+    r1, r2, vv = L.rodrigues_parts(r, n)
+    rn = Q.dot(r, n)
+    lines = [
+        r1 + r2 * sp.cos(theta) + sign * vv * sp.sin(theta),
+        rn * n + (r - rn * n) * sp.cos(theta) + sign * Q.cross(n, r) * sp.sin(theta),
+        L.rodrigues(r, n, theta),
+    ]
+    sg = "+" if sign > 0 else "-"
+    tex = [
+        r"\mathbf r' = (\mathbf r')_1 + (\mathbf r')_2 = \mathbf r_1 + \mathbf r_2\cos\theta "
+        + sg + r" \mathbf v\sin\theta",
+        r"(\mathbf r\cdot\mathbf n)\mathbf n + (\mathbf r - (\mathbf r\cdot\mathbf n)\mathbf n)\cos\theta "
+        + sg + r" (\mathbf n\times\mathbf r)\sin\theta",
+        r"(1-\cos\theta)(\mathbf r\cdot\mathbf n)\mathbf n + \mathbf r\cos\theta"
+        r" + (\mathbf n\times\mathbf r)\sin\theta",
+    ]
+    return chain(lines, ["expand", "expand"],
+                 ["r1 = (r·n)n, r2 = r - r1, v = n × r2 = n × r", "collect the terms"], latex=tex)
+
+
+@claim("thm-rodrigues", "rotation")
+def _rodrigues():
+    r1, r2, vv = L.rodrigues_parts(r, n)
+    rn = Q.dot(r, n)
+    rot = L.rodrigues(r, n, theta)
+    facts = [
+        Step(r1 + r2, r, "expand", "decomposition r = r1 + r2",
+             lhs_latex=r"\mathbf r_1 + \mathbf r_2", rhs_latex=r"\mathbf r"),
+        Step(Q.dot(r2, n), 0, "Groebner", "r2 is perpendicular to n", hypotheses=(UNIT_N,),
+             lhs_latex=r"\mathbf r_2\cdot\mathbf n"),
+        Step(vv, L.rodrigues_v_second_form(r, n), "expand", "v = n × r2 = n × r",
+             lhs_latex=r"\mathbf n\times\mathbf r_2", rhs_latex=r"\mathbf n\times\mathbf r"),
+        Step(Q.dot(vv, n), 0, "expand", "v is perpendicular to n",
+             lhs_latex=r"\mathbf v\cdot\mathbf n"),
+        Step(Q.dot(vv, r2), 0, "expand", "v is perpendicular to r2",
+             lhs_latex=r"\mathbf v\cdot\mathbf r_2"),
+        Step(Q.dot(vv, vv), Q.dot(r2, r2), "Groebner", "|v| = |r2|", hypotheses=(UNIT_N,),
+             lhs_latex=r"\mathbf v\cdot\mathbf v", rhs_latex=r"\mathbf r_2\cdot\mathbf r_2"),
+        Step(Q.dot(Q.cross(r2, vv), n), Q.dot(r2, r2), "Groebner",
+             "(r2, v, n) is positively oriented: r2 cos θ + v sin θ turns counterclockwise about n",
+             hypotheses=(UNIT_N,),
+             lhs_latex=r"(\mathbf r_2\times\mathbf v)\cdot\mathbf n",
+             rhs_latex=r"|\mathbf r_2|^2 \ge 0"),
+    ]
+    closing = [
+        Step(Q.dot(rot, rot), Q.dot(r, r), TRIG, "the result has the length of r",
+             hypotheses=(UNIT_N,), lhs_latex=r"\mathbf r'\cdot\mathbf r'",
+             rhs_latex=r"\mathbf r\cdot\mathbf r"),
+        Step(Q.dot(rot, n), rn, TRIG, "and the same component along the axis",
+             hypotheses=(UNIT_N,), lhs_latex=r"\mathbf r'\cdot\mathbf n",
+             rhs_latex=r"\mathbf r\cdot\mathbf n"),
+    ]
+    return Claim(
+        "thm-rodrigues", "rotation",
+        "Rodrigues' formula, from r = r1 + r2",
+        r"\mathbf r' = (1-\cos\theta)(\mathbf r\cdot\mathbf n)\mathbf n + \mathbf r\cos\theta"
+        r" + (\mathbf n\times\mathbf r)\sin\theta",
+        facts + _rodrigues_chain(1) + closing,
+        Twin("the perpendicular part turned clockwise, r2 cos θ - v sin θ",
+             _rodrigues_chain(-1)),
+    )
+
+
+def _conjugation_lines():
+    q = Q.from_scalar_vector(s, v)
+    R = Q.pure(r)
+    vr, vv = Q.dot(v, r), Q.dot(v, v)
+    L0 = Q.qmul(Q.qmul(q, R), Q.qinv(q))
+    L1 = Q.qmul(Q.qmul(q, R), Q.qconj(q))
+    L2 = Q.qmul(Q.from_scalar_vector(-vr, Q.cross(v, r) + s * r), Q.qconj(q))
+    L3 = Q.from_scalar_vector(0, (s**2 - vv) * r + 2 * vr * v + 2 * s * Q.cross(v, r))
+    nr = Q.dot(n, r)
+    L4 = Q.from_scalar_vector(0, (sp.cos(alpha) ** 2 - sp.sin(alpha) ** 2) * r
+                              + 2 * sp.sin(alpha) ** 2 * nr * n
+                              + 2 * sp.cos(alpha) * sp.sin(alpha) * Q.cross(n, r))
+    L5 = L.conjugation_result(alpha, n, r)
+    L6 = Q.pure(L.rodrigues(r, n, 2 * alpha))
+    tex = [
+        r"(s,\mathbf v)(0,\mathbf r)(s,\mathbf v)^{-1}",
+        r"(s,\mathbf v)(0,\mathbf r)(s,-\mathbf v)",
+        r"(-\mathbf v\cdot\mathbf r,\ \mathbf v\times\mathbf r + s\mathbf r)(s,-\mathbf v)",
+        r"\bigl(0,\ (s^2-\mathbf v\cdot\mathbf v)\mathbf r + 2(\mathbf v\cdot\mathbf r)\mathbf v"
+        r" + 2s(\mathbf v\times\mathbf r)\bigr)",
+        r"\bigl(0,\ (\cos^2\alpha-\sin^2\alpha)\mathbf r + 2\sin^2\alpha(\mathbf n\cdot\mathbf r)\mathbf n"
+        r" + 2\cos\alpha\sin\alpha(\mathbf n\times\mathbf r)\bigr)",
+        r"\bigl(0,\ (1-\cos2\alpha)(\mathbf r\cdot\mathbf n)\mathbf n + \mathbf r\cos2\alpha"
+        r" + (\mathbf n\times\mathbf r)\sin2\alpha\bigr)",
+        r"\bigl(0,\ \text{Rodrigues' formula with } \theta = 2\alpha\bigr)",
+    ]
+    return [L0, L1, L2, L3, L4, L5, L6], tex
+
+
+@claim("thm-conjugation-rotation", "rotation")
+def _conjugation_rotation():
+    lines, tex = _conjugation_lines()
+    unit = s**2 + Q.dot(v, v) - 1
+    sub = tuple(zip([s, *v], [sp.cos(alpha), *(n * sp.sin(alpha))]))
+    steps = [
+        Step(lines[0], lines[1], "Groebner", "for a unit quaternion the inverse is the conjugate",
+             hypotheses=(unit,), lhs_latex=tex[0], rhs_latex=tex[1]),
+        Step(lines[1], lines[2], "expand", "left product in scalar-vector form",
+             lhs_latex=tex[1], rhs_latex=tex[2]),
+        Step(lines[2], lines[3], "expand", "right product; lem-triple-product for v × (v × r)",
+             lhs_latex=tex[2], rhs_latex=tex[3]),
+        Step(lines[3], lines[4], TRIG, "substitute s = cos α, v = n sin α (|n| = 1)", subs=sub,
+             hypotheses=(UNIT_N,),
+             lhs_latex=tex[3], rhs_latex=tex[4]),
+        Step(lines[4], lines[5], TRIG, "double angles", lhs_latex=tex[4], rhs_latex=tex[5]),
+        Step(lines[5], lines[6], "expand", "thm-rodrigues with θ = 2α",
+             lhs_latex=tex[5], rhs_latex=tex[6]),
+    ]
+    printed = L.conjugation_line_printed(s, v, r)
+    printed_tex = (r"\bigl(0,\ (s^2-\mathbf v\cdot\mathbf v + 2(\mathbf v\cdot\mathbf r)\mathbf v"
+                   r" + 2s(\mathbf v\times\mathbf r)\bigr)")
+    twin_steps = steps[:2] + [
+        Step(lines[2], printed, "expand", "the line as printed (number added to each component)",
+             lhs_latex=tex[2], rhs_latex=printed_tex)]
+    return Claim(
+        "thm-conjugation-rotation", "rotation",
+        "for a unit q = (cos α, n sin α), r -> q r q̄ is the rotation about n by 2α",
+        r"q\,\mathbf r\,\bar q = \bigl(0,\ (1-\cos2\alpha)(\mathbf r\cdot\mathbf n)\mathbf n"
+        r" + \mathbf r\cos2\alpha + (\mathbf n\times\mathbf r)\sin2\alpha\bigr)",
+        steps,
+        Twin("the lecture's middle line, without the factor r after s² - v·v", twin_steps,
+             source="lecture",
+             where="slide 'Rotace ve 3D' (line 121), the derivation of q r q̄",
+             printed=r"(s,\mathbf v)(0,\mathbf r)(s,\mathbf v)^{-1} = " + printed_tex,
+             corrected=r"(s,\mathbf v)(0,\mathbf r)(s,\mathbf v)^{-1} = " + tex[3]),
+    )
+
+
+@claim("prop-nonunit-rotation", "rotation")
+def _nonunit_rotation():
+    p = Q.quaternion("p")
+    nu = sp.Symbol("nu", positive=True)  # ‖p‖
+    R = Q.pure(r)
+    hyp = (nu**2 - Q.qnorm2(p),)
+    lines = L.formula_2_chain(p, r, nu)
+    q = p / nu
+    good = Q.qmul(Q.qmul(q, R), Q.qconj(q))
+    printed_q = L.formula_2_q(p, nu)
+    bad = Q.qmul(Q.qmul(printed_q, R), Q.qconj(printed_q))
+    tex = [r"p\,\mathbf r\,p^{-1}", r"p\,\mathbf r\,\frac{\bar p}{\|p\|^2}",
+           r"\frac{p}{\|p\|}\,\mathbf r\,\frac{\bar p}{\|p\|}"]
+    steps = [
+        Step(lines[0], lines[1], "Groebner", "p^{-1} = p̄/‖p‖²", hypotheses=hyp,
+             lhs_latex=tex[0], rhs_latex=tex[1]),
+        Step(lines[1], lines[2], "expand", "split the real factor",
+             lhs_latex=tex[1], rhs_latex=tex[2]),
+        Step(lines[2], good, "expand", "with q = p/‖p‖, q̄ = p̄/‖p‖",
+             lhs_latex=tex[2], rhs_latex=r"q\,\mathbf r\,\bar q,\ q = \frac{p}{\|p\|}"),
+        Step(Q.qnorm2(q), 1, "Groebner", "q is a unit quaternion", hypotheses=hyp,
+             lhs_latex=r"\|q\|^2"),
+    ]
+    return Claim(
+        "prop-nonunit-rotation", "rotation",
+        "a non-unit p rotates like the unit quaternion q = p/‖p‖",
+        r"p\,\mathbf r\,p^{-1} = q\,\mathbf r\,\bar q,\quad q = \frac{p}{\|p\|}",
+        steps,
+        Twin("the lecture's q = p̄/‖p‖ after formula (2)",
+             steps[:2] + [Step(lines[2], bad, "expand", "with q = p̄/‖p‖ as printed",
+                               lhs_latex=tex[2],
+                               rhs_latex=r"q\,\mathbf r\,\bar q,\ q = \frac{\bar p}{\|p\|}")],
+             source="lecture",
+             where="slide '3D rotace pomocí kvaternionů', formula (2) (lines 101 and 161)",
+             printed=r"p\mathbf r p^{-1} = \dots = q\mathbf r\bar q,\ \text{kde } q = \frac{\bar p}{\|p\|}",
+             corrected=r"q = \frac{p}{\|p\|}"),
+    )
+
+
+def x_to_y_family(phi):
+    """The unit quaternions taking e_x to e_y: (cos φ, sin φ, sin φ, cos φ)/√2."""
+    c, sn = sp.cos(phi), sp.sin(phi)
+    return sp.Matrix([c, sn, sn, c]) / sp.sqrt(2)
+
+
+@claim("prop-x-to-y", "rotation")
+def _x_to_y():
+    q = Q.quaternion("q")
+    w, x, y, z = q
+    J = sp.Matrix([0, 0, 1, 0])
+    eqs = [e for e in (Q.hopf(q) - J) if e != 0] + [Q.qnorm2(q) - 1]
+    fam = x_to_y_family(phi)
+    wrong = sp.Matrix([sp.cos(phi), sp.sin(phi), -sp.sin(phi), sp.cos(phi)]) / sp.sqrt(2)
+    gens = r"\langle q\mathbf i\bar q - \mathbf j,\ \|q\|^2 - 1\rangle"
+    return Claim(
+        "prop-x-to-y", "rotation",
+        "the unit quaternions taking (1,0,0) to (0,1,0) are exactly a great circle",
+        r"\|q\|=1,\ q\,\mathbf i\,\bar q = \mathbf j \iff q = \tfrac{1}{\sqrt2}(\cos\varphi,"
+        r"\ \sin\varphi,\ \sin\varphi,\ \cos\varphi)",
+        [
+            Step(Q.qnorm2(fam), 1, TRIG, "every member is a unit", lhs_latex=r"\|q_\varphi\|^2"),
+            Step(Q.hopf(fam), J, TRIG, "and takes i to j", lhs_latex=r"q_\varphi\mathbf i\bar q_\varphi",
+                 rhs_latex=r"\mathbf j"),
+            Step((w - z) ** 2 + (x - y) ** 2, 0, "Groebner",
+                 "completeness: this sum of squares lies in the ideal, so over R w = z and x = y",
+                 hypotheses=tuple(eqs), rhs_latex="0 \\pmod{" + gens + "}"),
+            Step(2 * w**2 + 2 * x**2, 1, "Groebner",
+                 "then (√2 w, √2 x) lies on the unit circle: = (cos φ, sin φ)",
+                 hypotheses=tuple(eqs) + (w - z, x - y),
+                 rhs_latex="1 \\pmod{" + gens[:-7] + r",\ w - z,\ x - y\rangle}"),
+            Step(q, fam, "expand", "so q is the member φ",
+                 subs=((z, sp.cos(phi) / sp.sqrt(2)), (w, sp.cos(phi) / sp.sqrt(2)),
+                       (y, sp.sin(phi) / sp.sqrt(2)), (x, sp.sin(phi) / sp.sqrt(2))),
+                 lhs_latex=r"q|_{w = z = \cos\varphi/\sqrt2,\ x = y = \sin\varphi/\sqrt2}",
+                 rhs_latex=r"q_\varphi"),
+        ],
+        Twin("a sign slip in the family: (cos φ, sin φ, -sin φ, cos φ)/√2",
+             [Step(Q.hopf(wrong), J, TRIG, "takes i to j", lhs_latex=r"q_\varphi\mathbf i\bar q_\varphi",
+                   rhs_latex=r"\mathbf j")]),
+    )
