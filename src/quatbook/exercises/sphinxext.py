@@ -1,0 +1,202 @@
+"""Sphinx extension: the student edition leaves gated solutions out completely.
+
+sphinx-exercise 1.2.1's ``hide_solutions = True`` drops a ``{solution}``
+directive, but for the gated form (``{solution-start}`` ... ``{solution-end}``,
+the only form that can hold code cells) it drops only the opening directive:
+the prose, the code cells and their outputs between the two markers stay in
+the HTML, no longer in a dropdown. This extension replaces the
+``solution-start`` directive by one that, when solutions are hidden (or the
+solution has ``:hidden:``), leaves a marker, and a transform removes
+everything from the marker up to and including the matching ``solution-end``.
+
+Sphinx also copies each page's source to ``_sources/`` (the "download the
+source" button); a student edition must not offer the solutions there either.
+With solutions hidden, the extension rewrites those copies at the end of the
+build with :func:`strip_solutions_markdown` / :func:`strip_solutions_notebook`.
+
+The solution cells are still executed (they are part of the notebook), so a
+student-edition build still fails if a solution fails its checker.
+
+Use it in ``_config.yml`` after ``sphinx_exercise``::
+
+    sphinx:
+      extra_extensions:
+        - sphinx_exercise
+        - quatbook.exercises.sphinxext
+
+Examples
+--------
+>>> from quatbook.exercises import sphinxext
+>>> sphinxext.RemoveHiddenGatedSolutions.default_priority < 10
+True
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+from docutils import nodes
+from sphinx.transforms import SphinxTransform
+from sphinx_exercise.directive import SolutionStartDirective
+from sphinx_exercise.nodes import solution_end_node
+
+__all__ = [
+    "hidden_solution_start",
+    "HidingSolutionStartDirective",
+    "RemoveHiddenGatedSolutions",
+    "strip_solutions_markdown",
+    "strip_solutions_notebook",
+    "setup",
+]
+
+_OPEN = re.compile(r"^\s*(?P<fence>`{3,}|~{3,}|:{3,})\{(?P<name>solution|solution-start|solution-end)\}")
+
+
+class _Stripper:
+    """A line filter that drops solutions; its state carries over notebook cells."""
+
+    def __init__(self):
+        self.mode = None  # None, "block" (inside {solution}), "gated", "end-block"
+        self.fence = ""
+
+    def _closes(self, line):
+        text = line.strip()
+        return bool(text) and set(text) == {self.fence[0]} and len(text) >= len(self.fence)
+
+    def keep(self, line):
+        if self.mode in ("block", "end-block"):
+            if self._closes(line):
+                self.mode = None
+            return False
+        match = _OPEN.match(line)
+        if self.mode == "gated":
+            if match and match["name"] == "solution-end":
+                self.mode, self.fence = "end-block", match["fence"]
+            return False
+        if match and match["name"] == "solution":
+            self.mode, self.fence = "block", match["fence"]
+            return False
+        if match and match["name"] == "solution-start":
+            self.mode = "gated-open"
+            self.fence = match["fence"]
+            return False
+        if self.mode == "gated-open":
+            if self._closes(line):
+                self.mode = "gated"
+            return False
+        return True
+
+    def lines(self, text):
+        return [line for line in text.splitlines(keepends=True) if self.keep(line)]
+
+
+def strip_solutions_markdown(text):
+    """Remove every ``{solution}`` block and gated solution from MyST markdown.
+
+    Parameters
+    ----------
+    text : str
+        A MyST markdown page.
+
+    Returns
+    -------
+    str
+        The page without its solutions.
+
+    Examples
+    --------
+    >>> page = "\\n".join(["Before.", "````{solution-start} ex-a", ":class: dropdown", "````",
+    ...     "```{code-cell} ipython3", "answer = 42", "```", "````{solution-end}", "````",
+    ...     "```{solution} ex-b", "Secret.", "```", "After."])
+    >>> print(strip_solutions_markdown(page))
+    Before.
+    After.
+    """
+    return "".join(_Stripper().lines(text))
+
+
+def strip_solutions_notebook(notebook):
+    """Remove the solutions from a notebook (a dict in nbformat 4): cells and directive text.
+
+    Examples
+    --------
+    >>> nb = {"cells": [
+    ...     {"cell_type": "markdown", "source": "Intro\\n````{solution-start} ex-a\\n````\\n"},
+    ...     {"cell_type": "code", "source": "answer = 42"},
+    ...     {"cell_type": "markdown", "source": "````{solution-end}\\n````\\nNext."}]}
+    >>> [cell["source"] for cell in strip_solutions_notebook(nb)["cells"]]
+    ['Intro\\n', 'Next.']
+    """
+    stripper = _Stripper()
+    cells = []
+    for cell in notebook.get("cells", []):
+        source = cell.get("source", "")
+        source = "".join(source) if isinstance(source, list) else source
+        if cell.get("cell_type") == "markdown":
+            kept = "".join(stripper.lines(source))
+            if kept.strip():
+                cells.append({**cell, "source": kept})
+        elif stripper.mode is None:
+            cells.append(cell)
+    return {**notebook, "cells": cells}
+
+
+class hidden_solution_start(nodes.Element):
+    """Marks where a hidden gated solution starts; removed before writing."""
+
+
+class HidingSolutionStartDirective(SolutionStartDirective):
+    """``solution-start`` that leaves a marker when the solution is hidden."""
+
+    def run(self):
+        result = super().run()
+        if self.env.app.config.hide_solutions or "hidden" in self.options:
+            return [hidden_solution_start()]
+        return result
+
+
+class RemoveHiddenGatedSolutions(SphinxTransform):
+    """Remove each hidden gated solution: marker, content and ``solution-end``.
+
+    Runs before sphinx-exercise's ``MergeGatedSolutions`` (priority 10).
+    """
+
+    default_priority = 9
+
+    def apply(self, **kwargs):
+        for marker in list(self.document.findall(hidden_solution_start)):
+            parent = marker.parent
+            start = parent.index(marker)
+            end = start
+            for index in range(start + 1, len(parent.children)):
+                if isinstance(parent.children[index], solution_end_node):
+                    end = index
+                    break
+            for child in list(parent.children[start : end + 1]):
+                parent.remove(child)
+
+
+def _strip_copied_sources(app, exception):
+    if exception is not None or not app.config.hide_solutions:
+        return
+    sources = Path(app.outdir) / "_sources"
+    if not sources.is_dir():
+        return
+    for path in sources.rglob("*"):
+        if path.suffix == ".ipynb":
+            notebook = json.loads(path.read_text(encoding="utf-8"))
+            path.write_text(json.dumps(strip_solutions_notebook(notebook), indent=1), encoding="utf-8")
+        elif path.suffix in (".md", ".txt"):
+            path.write_text(strip_solutions_markdown(path.read_text(encoding="utf-8")), encoding="utf-8")
+
+
+def setup(app):
+    """Register the directive override, the transform and the source scrubber (after sphinx_exercise)."""
+    app.setup_extension("sphinx_exercise")
+    app.add_node(hidden_solution_start)
+    app.add_directive("solution-start", HidingSolutionStartDirective, override=True)
+    app.add_transform(RemoveHiddenGatedSolutions)
+    app.connect("build-finished", _strip_copied_sources)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
