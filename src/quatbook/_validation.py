@@ -64,14 +64,16 @@ def as_float_array(x, name: str) -> np.ndarray:
         ...
     ValueError: Expected `t` to contain only finite values, got nan or inf.
     """
-    if np.iscomplexobj(x):
-        raise ValueError(f"Expected `{name}` to be real, got complex values.")
     try:
-        a = np.asarray(x, dtype=np.float64)
+        complex_input = np.iscomplexobj(x)
+        if not complex_input:
+            a = np.asarray(x, dtype=np.float64)
     except (TypeError, ValueError):
         raise ValueError(
             f"Expected `{name}` to be an array of real numbers, got {type(x).__name__}."
         ) from None
+    if complex_input:
+        raise ValueError(f"Expected `{name}` to be real, got complex values.")
     if not np.isfinite(a).all():
         raise ValueError(f"Expected `{name}` to contain only finite values, got nan or inf.")
     return a

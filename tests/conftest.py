@@ -1,0 +1,87 @@
+"""Shared special values for the tests of the numeric core (and of anyone who wants them).
+
+Quaternions are scalar-first ``(w, x, y, z)``, as everywhere in quatbook. Every
+random value comes from a seeded ``np.random.default_rng``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+SEED = 20261214
+
+IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
+#: The basis units 1, i, j, k.
+BASIS_UNITS = np.eye(4)
+ZERO_QUATERNION = np.zeros(4)
+
+#: Axes (not normalised) of rotations by exactly π; the last is the axis on
+#: which sympy 1.14's ``Quaternion.from_rotation_matrix`` returns 0.
+PI_AXES = np.array(
+    [
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [1.0, 1.0, 0.0],
+        [1.0, -1.0, 0.0],
+        [0.0, 1.0, 1.0],
+        [1.0, 0.0, -1.0],
+        [1.0, -1.0, 1.0],
+        [-2.0, 3.0, 5.0],
+        [1.0, 1e-9, 0.0],
+    ]
+)
+
+
+def random_unit_quaternions(rng: np.random.Generator, n: int) -> np.ndarray:
+    """n unit quaternions, uniform on S^3 (normalised Gaussians)."""
+    q = rng.normal(size=(n, 4))
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+
+
+@pytest.fixture
+def rng() -> np.random.Generator:
+    return np.random.default_rng(SEED)
+
+
+@pytest.fixture
+def identity() -> np.ndarray:
+    return IDENTITY.copy()
+
+
+@pytest.fixture
+def basis_units() -> np.ndarray:
+    return BASIS_UNITS.copy()
+
+
+@pytest.fixture
+def zero_quaternion() -> np.ndarray:
+    return ZERO_QUATERNION.copy()
+
+
+@pytest.fixture(params=[np.nan, np.inf, -np.inf], ids=["nan", "inf", "-inf"])
+def nonfinite_quaternion(request) -> np.ndarray:
+    """A quaternion with one non-finite component."""
+    return np.array([1.0, 0.0, request.param, 0.0])
+
+
+@pytest.fixture
+def unit_quaternions(rng) -> np.ndarray:
+    """200 seeded random unit quaternions, shape (200, 4)."""
+    return random_unit_quaternions(rng, 200)
+
+
+@pytest.fixture
+def antipodal_pairs(rng) -> tuple[np.ndarray, np.ndarray]:
+    """Pairs (q, -q): the basis units and 20 random unit quaternions."""
+    q = np.concatenate([BASIS_UNITS, random_unit_quaternions(rng, 20)])
+    return q, -q
+
+
+@pytest.fixture
+def pi_rotations() -> tuple[np.ndarray, np.ndarray]:
+    """Rotations by exactly π: unit axes (n, 3) and their quaternions (0, axis), shape (n, 4)."""
+    axes = PI_AXES / np.linalg.norm(PI_AXES, axis=-1, keepdims=True)
+    q = np.concatenate([np.zeros((len(axes), 1)), axes], axis=-1)
+    return axes, q
