@@ -364,7 +364,7 @@ def reduce_residual(expr, hypotheses=(), trig=False):
         return sp.S.Zero
     relations = [r for r in relations if r != 0]
     if not relations:
-        return sp.factor(poly.xreplace(back)) if back else sp.factor(poly)
+        return _tidy(poly.xreplace(back))
     gens = set(poly.free_symbols)
     for r in relations:
         gens |= r.free_symbols
@@ -374,7 +374,17 @@ def reduce_residual(expr, hypotheses=(), trig=False):
     rem = sp.expand(rem)
     if rem == 0:
         return sp.S.Zero
-    return sp.factor(rem.xreplace(back))
+    return _tidy(rem.xreplace(back))
+
+
+MAX_FACTOR_TERMS = 150
+
+
+def _tidy(expr):
+    """Factor a (nonzero) residual for display, unless it is too large to be worth it."""
+    if len(sp.Add.make_args(expr)) <= MAX_FACTOR_TERMS:
+        return sp.factor(expr)
+    return expr
 
 
 # ------------------------------------------------------------------------------ checks
