@@ -65,6 +65,10 @@ MISTAKES = {
         "q = (cos(θ/2), sin(θ/2) n), because v ↦ q v q̄ turns by twice the "
         "angle of q."
     ),
+    "angle-of-q": (
+        "The rotation angle is not the angle α of q = (cos α, n sin α): the map "
+        "v ↦ q v q̄ turns by twice that angle, θ = 2α."
+    ),
     "double-angle": (
         "This turns by half the intended angle: you halved the angle twice. "
         "q = (cos α, n sin α) already rotates by 2α."
@@ -195,15 +199,15 @@ class Feedback:
 
     @classmethod
     def wrong(cls, exercise, message, hint="", mistake=None):
-        """A feedback for a wrong answer; the hint of `mistake` is used if `hint` is empty.
+        """A feedback for a wrong answer; the hint starts with that of `mistake`, if given.
 
         Examples
         --------
         >>> Feedback.wrong("ex-demo", "Not unit.", mistake="non-unit").hint[:30]
         'Your quaternion is not a unit '
         """
-        if mistake is not None and not hint:
-            hint = MISTAKES[mistake]
+        if mistake is not None:
+            hint = f"{MISTAKES[mistake]} {hint}".strip()
         return cls(exercise, "wrong", message, hint, mistake)
 
     @classmethod

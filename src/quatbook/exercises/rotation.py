@@ -145,7 +145,7 @@ def check_axis_angle(answer):
     >>> check_axis_angle(([-1, -1, 0], -np.pi)).correct
     True
     >>> check_axis_angle(([1, 1, 0], np.pi / 2)).mistake
-    'half-angle'
+    'angle-of-q'
     """
     exercise = "ex-rotation-axis-angle"
     if not isinstance(answer, (tuple, list)) or len(answer) != 2:
@@ -162,9 +162,8 @@ def check_axis_angle(answer):
     if close_up_to_sign(qb.from_axis_angle(axis, 2 * angle), AXIS_ANGLE_Q, HAND_TOL):
         return Feedback.wrong(
             exercise,
-            "Your axis is right, but the angle is the angle α of q = (cos α, n sin α).",
-            "The map v ↦ q v q̄ turns by twice that angle: θ = 2α.",
-            mistake="half-angle",
+            "Your axis is right, but not the angle.",
+            mistake="angle-of-q",
         )
     if close_up_to_sign(qb.from_axis_angle(axis, np.radians(angle)), AXIS_ANGLE_Q, HAND_TOL):
         return Feedback.wrong(exercise, f"{angle:g} looks like degrees.", mistake="degrees")

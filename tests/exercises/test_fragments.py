@@ -1,0 +1,113 @@
+"""Execute each chapter's exercise fragment (book/_exercises/<topic>.md) as a notebook.
+
+With the solutions in place every cell runs (each solution cell calls ``.require()``) and every
+checker cell, run on the untouched starter ``answer = ...``, says "Not answered yet". Then, in the
+same kernel, each typical wrong answer below is run in place of the starter cell, followed by the
+exercise's checker cell, which must print the hint of the expected mistake (or the plain message of
+a malformed answer).
+"""
+
+import re
+from pathlib import Path
+
+import jupytext
+import nbformat
+import pytest
+from nbclient import NotebookClient
+
+from quatbook.exercises import MISTAKES
+
+FRAGMENTS = Path(__file__).resolve().parents[2] / "book" / "_exercises"
+TIMEOUT = 300
+
+# exercise id -> wrong answers: (source of the starter cell, expected mistake code or "malformed").
+WRONG = {
+    "ex-rotation-quaternion-of-turn": [
+        ("answer = [1 / 2, 0, np.sqrt(3) / 2, 0]", "half-angle"),
+        ("answer = [0, 1 / 2, 0, np.sqrt(3) / 2]", "scalar-last"),
+        ("answer = [np.cos(30), 0, np.sin(30), 0]", "degrees"),
+        ("answer = 'sqrt(3)/2, 0, 1/2, 0'", "malformed"),
+    ],
+    "ex-rotation-rotate-vector": [
+        ("answer = [2, 3, 1]", "inverse"),
+        ("answer = [1, 2]", "malformed"),
+    ],
+    "ex-rotation-axis-angle": [
+        ("answer = ([1, 1, 0], np.pi / 2)", "angle-of-q"),
+        ("answer = ([1, 1, 0], 180)", "degrees"),
+        ("answer = None", "malformed"),
+    ],
+    "ex-rotation-x-to-y": [
+        ("answer = lambda t: np.array([1, 0, 0, 1]) / np.sqrt(2)", "only-one"),
+        ("t = sp.Symbol('t')\nanswer = sp.Matrix([sp.cos(t / 2), sp.sin(t / 2), sp.sin(t / 2), sp.cos(t / 2)]) / sp.sqrt(2)",
+         "minus-q"),
+        ("answer = lambda t: [np.cos(t), np.sin(t), np.sin(t), np.cos(t)]", "non-unit"),
+        ("answer = lambda t: 1 / 0", "raises"),
+    ],
+}
+
+EXPECTED_TEXT = {
+    "malformed": "Cannot check this answer",
+    "raises": "Your function raised",
+    "unanswered": "Not answered yet",
+}
+
+
+def _fragments():
+    return sorted(FRAGMENTS.glob("*.md"))
+
+
+def _exercises(notebook):
+    """Map each exercise id to the indices of its starter and checker cells."""
+    found, current, pending = {}, None, None
+    for index, cell in enumerate(notebook.cells):
+        if cell.cell_type == "markdown":
+            labels = re.findall(r"\{exercise\}\s*\n:label:\s*(ex-[\w-]+)", cell.source)
+            if labels:
+                current = labels[-1]
+        elif cell.source.startswith("# Your answer"):
+            pending = index
+        elif pending is not None:
+            found[current] = (pending, index)
+            pending = None
+    return found
+
+
+def _text(cell):
+    parts = []
+    for output in cell.get("outputs", []):
+        if "text" in output:
+            parts.append(output["text"])
+        parts.append(output.get("data", {}).get("text/plain", ""))
+    return "\n".join(parts)
+
+
+def _expected(code):
+    return EXPECTED_TEXT.get(code) or MISTAKES[code][:50]
+
+
+@pytest.mark.parametrize("fragment", _fragments(), ids=lambda p: p.stem)
+def test_fragment_solutions_pass_and_wrong_answers_get_their_hints(fragment):
+    notebook = jupytext.read(fragment, fmt="md:myst")
+    exercises = _exercises(notebook)
+    topic = fragment.stem.replace("_", "-")
+    assert len(exercises) >= 3
+    assert all(label.startswith(f"ex-{topic}-") for label in exercises), list(exercises)
+    listed = {label: WRONG.get(label, []) for label in exercises}
+    assert all(listed.values()), [label for label, wrong in listed.items() if not wrong]
+    client = NotebookClient(notebook, timeout=TIMEOUT, kernel_name="python3", allow_errors=False)
+    with client.setup_kernel():
+        for index, cell in enumerate(notebook.cells):
+            if cell.cell_type == "code":
+                client.execute_cell(cell, index)
+        for label, (_, check) in exercises.items():
+            assert EXPECTED_TEXT["unanswered"] in _text(notebook.cells[check]), label
+        for label, (starter, check) in exercises.items():
+            for source, code in listed[label]:
+                wrong = nbformat.v4.new_code_cell(source)
+                checker_cell = nbformat.v4.new_code_cell(notebook.cells[check].source)
+                client.execute_cell(wrong, starter)
+                client.execute_cell(checker_cell, check)
+                text = _text(checker_cell)
+                assert _expected(code) in text, (label, code, text)
+                assert "Correct" not in text, (label, text)
