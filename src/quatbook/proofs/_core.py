@@ -322,11 +322,13 @@ def _polynomialize(exprs, hypotheses):
         everything = [e.xreplace({root: r**root.exp.p}) for e in everything]
         relations.append(r**q - root.base)
         back[r] = root.base ** sp.Rational(1, q)
-    polys = []
+    polys, dens = [], []
     for e in everything:
-        num, _ = sp.fraction(sp.together(e))
+        num, den = sp.fraction(sp.together(e))
         polys.append(sp.expand(num))
+        dens.append(den)
     n = len(exprs)
+    back["denominators"] = dens[:n]
     return polys[:n], relations + polys[n:], back
 
 
@@ -360,11 +362,13 @@ def reduce_residual(expr, hypotheses=(), trig=False):
         if any(sp.sympify(e).has(sp.sin, sp.cos, sp.tan) for e in [expr, *hypotheses]):
             trig = True
     (poly,), relations, back = _polynomialize([expr], hypotheses)
+    (den,) = back.pop("denominators")
+    den = den.xreplace(back)
     if poly == 0:
         return sp.S.Zero
     relations = [r for r in relations if r != 0]
     if not relations:
-        return _tidy(poly.xreplace(back))
+        return _tidy(poly.xreplace(back)) / den
     gens = set(poly.free_symbols)
     for r in relations:
         gens |= r.free_symbols
@@ -374,7 +378,7 @@ def reduce_residual(expr, hypotheses=(), trig=False):
     rem = sp.expand(rem)
     if rem == 0:
         return sp.S.Zero
-    return _tidy(rem.xreplace(back))
+    return _tidy(rem.xreplace(back)) / den
 
 
 MAX_FACTOR_TERMS = 150

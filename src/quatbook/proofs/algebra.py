@@ -139,15 +139,15 @@ def _conjugate_product():
 
 @claim("prop-norm-conjugate", "algebra")
 def _norm_conjugate():
-    n2 = Q.qnorm2(q)
+    n2 = L.norm_squared(q)
     return Claim(
         "prop-norm-conjugate", "algebra",
         "q times its conjugate is the squared norm",
         r"q\bar q = \bar q q = \|q\|^2 = s^2 + x^2 + y^2 + z^2",
         [
-            Step(Q.qmul(q, Q.qconj(q)), sp.Matrix([n2, 0, 0, 0]), "expand", "componentwise",
+            Step(Q.qmul(q, L.conjugate(q)), sp.Matrix([n2, 0, 0, 0]), "expand", "componentwise",
                  lhs_latex=r"q\bar q"),
-            Step(Q.qmul(Q.qconj(q), q), sp.Matrix([n2, 0, 0, 0]), "expand", "componentwise",
+            Step(Q.qmul(L.conjugate(q), q), sp.Matrix([n2, 0, 0, 0]), "expand", "componentwise",
                  lhs_latex=r"\bar q q"),
         ],
         Twin("q q = ‖q‖² (conjugate forgotten)",

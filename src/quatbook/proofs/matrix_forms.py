@@ -59,7 +59,7 @@ def _complex_form():
                  lhs_latex=sp.latex(M(q))),
             Step(M(p) * M(q), M(Q.qmul(p, q)), "expand", "hence multiplicative",
                  lhs_latex="M(p)M(q)", rhs_latex="M(pq)"),
-            Step(M(p) + M(q), M(p + q), "expand", "and additive",
+            Step(M(p) + M(q), M(L.addition(p, q)), "expand", "and additive",
                  lhs_latex="M(p)+M(q)", rhs_latex="M(p+q)"),
         ],
         Twin("the order reversed: M(p)M(q) = M(qp)",
@@ -75,7 +75,7 @@ def _real_form():
     return Claim(
         "thm-real-matrix-form", "matrix_forms",
         "the real 4x4 form (corrected) is an algebra homomorphism; the printed one reverses products",
-        r"N(q) = " + sp.latex(C(q)) + r":\quad N(pq) = N(p)N(q)",
+        r"N(q) = " + sp.latex(C(sp.symbols("s x y z"))) + r":\quad N(pq) = N(p)N(q)",
         [
             Step(realify(L.complex_matrix(q)), C(q), "expand",
                  "write each complex entry a + bi of [[g, h], [-h̄, ḡ]] as [[a, -b], [b, a]]",
@@ -96,8 +96,8 @@ def _real_form():
                    lhs_latex="M(p)M(q)", rhs_latex="M(pq)")],
              source="lecture",
              where="slide 'Maticové zápisy kvaternionů' (line 80), the 4x4 real matrix",
-             printed=sp.latex(P(q)),
-             corrected=sp.latex(C(q))),
+             printed=r"M(q) = " + sp.latex(P(sp.symbols("s x y z"))),
+             corrected=r"N(q) = " + sp.latex(C(sp.symbols("s x y z")))),
     )
 
 
