@@ -58,14 +58,31 @@ html:
   extra_footer: "Text CC BY-SA 4.0, code MIT. Every theorem in this book is checked by sympy on every build."
 
 sphinx:
-  extra_extensions:
-    - sphinx_proof
-    - sphinx_exercise
-    - sphinx.ext.autodoc
-    - sphinx.ext.autosummary
-    - sphinx.ext.napoleon
+  recursive_update: true
+  local_extensions:
+    quatbook_site: book/_ext
   config:
+    # The full list, so that what Jupyter Book would add but cannot work offline stays out:
+    # sphinx_thebe (loads Thebe from a CDN) and sphinx.ext.intersphinx.
+    extensions:
+      - sphinx_togglebutton
+      - sphinx_copybutton
+      - myst_nb
+      - jupyter_book
+      - sphinx_external_toc
+      - sphinx_comments
+      - sphinx_design
+      - sphinx_book_theme
+      - sphinxcontrib.bibtex
+      - sphinx_proof
+      - sphinx_exercise
+      - sphinx.ext.autodoc
+      - sphinx.ext.autosummary
+      - sphinx.ext.napoleon
+      - quatbook_site
     html_static_path: ["book/_static"]
+    html_context:
+      default_mode: light     # pydata-sphinx-theme logs a console error without it
     mathjax_path: "mathjax/tex-chtml.js"
     html_show_sourcelink: true
     nb_merge_streams: true

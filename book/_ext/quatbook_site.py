@@ -1,0 +1,52 @@
+"""Site tweaks for the book's HTML build (a local Sphinx extension, loaded by ``_config.yml``).
+
+- Every page written as a notebook offers itself for download as ``.ipynb`` (the theme's download menu),
+  converted from its MyST source by jupytext, without outputs, ready to run in Jupyter.
+- Citations are marked up as list items: docutils gives them the DPub role ``doc-biblioentry`` inside a
+  ``role="list"`` element, which axe-core reports as a critical ARIA violation (a list must hold list items).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import jupytext
+
+NOTEBOOKS: dict[str, Path] = {}
+
+
+def _is_notebook(path: Path) -> bool:
+    return path.suffix == ".md" and "kernelspec:" in path.read_text(encoding="utf-8")[:2000]
+
+
+def add_notebook_download(app, pagename, templatename, context, doctree):
+    """Point the theme's ``.ipynb`` download button at a notebook made from the page's source."""
+    if doctree is None:
+        return
+    source = Path(app.env.doc2path(pagename))
+    if _is_notebook(source):
+        NOTEBOOKS[pagename] = source
+        context["ipynb_source"] = f"{pagename}.ipynb"
+
+
+def fix_citation_roles(app, pagename, templatename, context, doctree):
+    body = context.get("body")
+    if body and 'role="doc-biblioentry"' in body:
+        context["body"] = body.replace('role="doc-biblioentry"', 'role="listitem"')
+
+
+def write_notebooks(app, exception):
+    if exception is not None or app.builder.name != "html":
+        return
+    for pagename, source in NOTEBOOKS.items():
+        target = Path(app.outdir) / "_sources" / f"{pagename}.ipynb"
+        target.parent.mkdir(parents=True, exist_ok=True)
+        notebook = jupytext.read(source)
+        jupytext.write(notebook, target, fmt="ipynb")
+
+
+def setup(app):
+    app.connect("html-page-context", add_notebook_download, priority=400)
+    app.connect("html-page-context", fix_citation_roles, priority=900)
+    app.connect("build-finished", write_notebooks)
+    return {"parallel_read_safe": True, "parallel_write_safe": False}
