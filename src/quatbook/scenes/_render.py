@@ -1,0 +1,445 @@
+"""Rendering, embedding and the palette shared by every scene.
+
+This is the only place that knows how a scene becomes files and HTML:
+
+* :func:`new_plotter` makes an off-screen :class:`pyvista.Plotter` with the
+  book's fixed window size, background, lighting and anti-aliasing, so the
+  same code gives the same image;
+* :func:`write_scene_files` renders a plotter to a PNG and exports it as a
+  vtk.js ``.vtksz`` archive; :func:`write_viewer` copies the shared offline
+  viewer page (trame-vtk's ``static_viewer.html``, patched so that it makes no
+  request to another host);
+* :func:`scene_html` writes the HTML that a figure shows: the PNG (with alt
+  text) and, one click away, an ``<iframe>`` with a ``title`` that opens the
+  ``.vtksz`` in the viewer.
+
+Colours are the Okabe–Ito palette, which stays distinguishable under the
+common colour-vision deficiencies and prints on white.
+"""
+
+from __future__ import annotations
+
+import html
+import importlib.util
+import os
+import re
+from pathlib import Path
+
+import numpy as np
+
+os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+
+import pyvista as pv  # noqa: E402
+from vtkmodules.vtkCommonCore import VTK_FONT_FILE  # noqa: E402
+
+__all__ = [
+    "PALETTE",
+    "WINDOW_SIZE",
+    "LABEL_FONT_SIZE",
+    "VIEWER_NAME",
+    "new_plotter",
+    "add_label",
+    "add_arrow",
+    "add_polyline",
+    "add_points",
+    "write_scene_files",
+    "write_viewer",
+    "scene_html",
+    "find_book_root",
+    "default_output_dir",
+    "default_url_prefix",
+]
+
+#: Okabe & Ito (2008), "Color Universal Design": eight colours that remain
+#: distinct for the common colour-vision deficiencies.
+PALETTE = {
+    "black": "#000000",
+    "orange": "#E69F00",
+    "sky": "#56B4E9",
+    "green": "#009E73",
+    "yellow": "#F0E442",
+    "blue": "#0072B2",
+    "vermillion": "#D55E00",
+    "purple": "#CC79A7",
+    "grey": "#999999",
+    "light": "#DDDDDD",
+}
+
+#: Pixel size of every static render: 3:2, sharp on a projector at full width.
+WINDOW_SIZE = (960, 640)
+
+#: Font size (points) of labels in the static renders; readable from the back
+#: of a lecture room when the figure fills the screen's width.
+LABEL_FONT_SIZE = 30
+
+#: File name of the shared offline viewer page, next to the scene files.
+VIEWER_NAME = "viewer.html"
+
+# The viewer adds <link rel="icon"> elements pointing at kitware.github.io;
+# a book read offline must not ask another host for anything.
+_FAVICON_PATTERN = re.compile(r"\[16,32,96,160,196\]\.forEach")
+
+
+def new_plotter(window_size=WINDOW_SIZE, *, lights="light_kit"):
+    """Create the book's off-screen plotter: white background, fixed size.
+
+    Parameters
+    ----------
+    window_size : tuple of int, optional
+        Width and height in pixels.
+    lights : str, optional
+        pyvista lighting preset.
+
+    Returns
+    -------
+    pyvista.Plotter
+        An off-screen plotter, anti-aliased, with a white background.
+
+    Examples
+    --------
+    >>> p = new_plotter()  # doctest: +SKIP
+    >>> p.window_size  # doctest: +SKIP
+    [960, 640]
+    """
+    plotter = pv.Plotter(off_screen=True, window_size=list(window_size), lighting=lights)
+    plotter.set_background("white")
+    plotter.enable_anti_aliasing("ssaa")
+    return plotter
+
+
+def add_label(plotter, point, text, color="black", *, font_size=LABEL_FONT_SIZE, name=None):
+    """Write `text` at the 3D `point`, in screen space (static render only).
+
+    vtk.js does not show 2D label actors, so labels appear in the PNG; the
+    interactive view names its objects in the legend below it.
+
+    Parameters
+    ----------
+    plotter : pyvista.Plotter
+        Target plotter.
+    point : array_like, shape (3,)
+        Anchor of the label.
+    text : str
+        Label text (unicode, e.g. ``"r₁"``, ``"θ"``).
+    color : str, optional
+        Text colour.
+    font_size : int, optional
+        Font size in points.
+    name : str, optional
+        Actor name.
+    """
+    actor = plotter.add_point_labels(
+        np.asarray(point, dtype=float).reshape(1, 3),
+        [text],
+        font_size=font_size,
+        text_color=color,
+        bold=True,
+        shape=None,
+        show_points=False,
+        always_visible=True,
+        name=name,
+    )
+    # VTK's built-in Arial has no Greek letters, subscripts or primes.
+    prop = actor.GetMapper().GetInputAlgorithm().GetTextProperty()
+    prop.SetFontFamily(VTK_FONT_FILE)
+    prop.SetFontFile(str(label_font()))
+    return actor
+
+
+def label_font():
+    """Path of the labels' font: DejaVu Sans Bold, as shipped with matplotlib.
+
+    matplotlib is a dependency of pyvista, so the file is there wherever the
+    scenes run, and every machine renders the same glyphs.
+    """
+    spec = importlib.util.find_spec("matplotlib")
+    if spec is None or not spec.submodule_search_locations:
+        raise RuntimeError("Expected matplotlib (a pyvista dependency) to be installed, got none.")
+    return Path(spec.submodule_search_locations[0]) / "mpl-data" / "fonts" / "ttf" / "DejaVuSans-Bold.ttf"
+
+
+def add_arrow(plotter, start, vector, color, *, name=None, shaft_radius=0.02, tip_length=0.12,
+              tip_radius=0.05):
+    """Draw an arrow from `start` along `vector` with absolute radii.
+
+    Parameters
+    ----------
+    plotter : pyvista.Plotter
+        Target plotter.
+    start, vector : array_like, shape (3,)
+        Tail and direction (the length of `vector` is the arrow's length).
+    color : str
+        Colour.
+    name : str, optional
+        Actor name.
+    shaft_radius, tip_length, tip_radius : float, optional
+        Sizes in scene units (not relative to the length, so that short and
+        long arrows look alike).
+    """
+    start = np.asarray(start, dtype=float)
+    vector = np.asarray(vector, dtype=float)
+    length = float(np.linalg.norm(vector))
+    if length == 0:
+        raise ValueError("Expected `vector` to be nonzero, got a zero vector.")
+    tip = min(tip_length, 0.5 * length)
+    arrow = pv.Arrow(
+        start=start, direction=vector, scale=length,
+        tip_length=tip / length, tip_radius=tip_radius / length,
+        shaft_radius=shaft_radius / length, tip_resolution=20, shaft_resolution=16,
+    )
+    return plotter.add_mesh(arrow, color=color, name=name, smooth_shading=True)
+
+
+def polyline(points, closed=False):
+    """A :class:`pyvista.PolyData` polyline through `points` (shape (n, 3))."""
+    points = np.asarray(points, dtype=float)
+    n = len(points)
+    ids = list(range(n)) + ([0] if closed else [])
+    return pv.PolyData(points, lines=np.array([len(ids)] + ids))
+
+
+def add_polyline(plotter, points, color, *, name=None, width=None, radius=None, closed=False,
+                 n_sides=10, opacity=1.0):
+    """Draw a curve through `points`, as a tube of `radius` or a line of `width` px.
+
+    Tubes shade like solid objects and look the same in the PNG and in vtk.js;
+    plain lines keep the ``.vtksz`` small (use them for many curves).
+    """
+    line = polyline(points, closed=closed)
+    if radius is not None:
+        mesh = line.tube(radius=radius, n_sides=n_sides, capping=not closed)
+        return plotter.add_mesh(mesh, color=color, name=name, smooth_shading=True,
+                                opacity=opacity)
+    return plotter.add_mesh(line, color=color, name=name, line_width=width or 4,
+                            opacity=opacity, render_lines_as_tubes=False)
+
+
+def add_points(plotter, points, color, *, name=None, radius=0.04, resolution=12):
+    """Draw small spheres at `points` (shape (n, 3)), as one mesh."""
+    points = np.asarray(points, dtype=float).reshape(-1, 3)
+    sphere = pv.Sphere(radius=radius, theta_resolution=resolution, phi_resolution=resolution)
+    cloud = pv.PolyData(points)
+    glyphs = cloud.glyph(geom=sphere, scale=False, orient=False)
+    return plotter.add_mesh(glyphs, color=color, name=name, smooth_shading=True)
+
+
+def write_scene_files(plotter, png_path, vtksz_path=None):
+    """Render `plotter` to a PNG and, optionally, export it as a ``.vtksz``.
+
+    Parameters
+    ----------
+    plotter : pyvista.Plotter
+        A plotter made by :func:`new_plotter` and filled by a scene builder.
+    png_path : path-like
+        Where to write the PNG.
+    vtksz_path : path-like, optional
+        Where to write the vtk.js archive (skipped when None).
+
+    Returns
+    -------
+    tuple of pathlib.Path
+        The paths written.
+    """
+    png_path = Path(png_path)
+    png_path.parent.mkdir(parents=True, exist_ok=True)
+    plotter.screenshot(str(png_path), return_img=False)
+    written = [png_path]
+    if vtksz_path is not None:
+        vtksz_path = Path(vtksz_path)
+        data = plotter.trame.export_vtksz(filename=None)
+        vtksz_path.write_bytes(data)
+        written.append(vtksz_path)
+    plotter.close()
+    return tuple(written)
+
+
+def write_viewer(output_dir):
+    """Write the shared offline vtk.js viewer page into `output_dir`.
+
+    The page is trame-vtk's ``static_viewer.html`` with one change: its
+    favicon links to kitware.github.io are removed, so that the book makes no
+    request to any other host.
+
+    Parameters
+    ----------
+    output_dir : path-like
+        Directory of the scene files.
+
+    Returns
+    -------
+    pathlib.Path
+        The viewer's path (rewritten only when its content changed).
+
+    Raises
+    ------
+    RuntimeError
+        If the viewer no longer has the favicon code this function removes
+        (a new trame-vtk: check the page for outside requests again).
+    """
+    from trame_vtk.tools.vtksz2html import HTML_VIEWER_PATH
+
+    text = Path(HTML_VIEWER_PATH).read_text(encoding="utf-8")
+    patched, count = _FAVICON_PATTERN.subn("[].forEach", text)
+    if count != 1:
+        raise RuntimeError(
+            f"Expected the offline viewer {HTML_VIEWER_PATH} to contain its favicon "
+            f"code once, found it {count} times; check the page for outside requests."
+        )
+    patched = patched.replace(
+        "<title>VTK.js | Example - OfflineLocalView</title>",
+        '<title>Interactive 3D view</title>\n    <link rel="icon" href="data:,">',
+    )
+    out = Path(output_dir) / VIEWER_NAME
+    out.parent.mkdir(parents=True, exist_ok=True)
+    if not out.exists() or out.read_text(encoding="utf-8") != patched:
+        out.write_text(patched, encoding="utf-8")
+    return out
+
+
+_STYLE = """<style>
+.quatbook-scene{margin:0 auto;max-width:960px}
+.quatbook-scene img,.quatbook-scene video{width:100%;height:auto;display:block}
+.quatbook-scene iframe{width:100%;aspect-ratio:3/2;border:1px solid #ccc;display:block}
+.quatbook-scene-bar{display:flex;flex-wrap:wrap;gap:.4em 1.2em;align-items:center;
+ font-size:.95em;margin:.4em 0 0}
+.quatbook-scene-bar button{font:inherit;padding:.2em .8em;border:1px solid #0072B2;
+ border-radius:4px;background:#fff;color:#0072B2;cursor:pointer}
+.quatbook-scene-key{display:inline-flex;align-items:center;gap:.3em}
+.quatbook-scene-key i{display:inline-block;width:1em;height:1em;border:1px solid #555}
+@media print{.quatbook-scene iframe,.quatbook-scene-bar button,.quatbook-scene-bar a{display:none!important}
+ .quatbook-scene img{display:block!important}}
+</style>"""
+
+_TOGGLE = (
+    "(function(b){var s=b.closest('.quatbook-scene'),f=s.querySelector('iframe'),"
+    "i=s.querySelector('img');if(f.hidden){if(!f.src){f.src=f.dataset.src;}"
+    "f.hidden=false;i.hidden=true;b.textContent='Show the picture';"
+    "b.setAttribute('aria-pressed','true');}else{f.hidden=true;i.hidden=false;"
+    "b.textContent='Rotate in 3D';b.setAttribute('aria-pressed','false');}})(this)"
+)
+
+
+def _legend_html(legend):
+    items = []
+    for label, color in legend:
+        items.append(
+            f'<span class="quatbook-scene-key"><i style="background:{html.escape(color)}">'
+            f"</i>{html.escape(label)}</span>"
+        )
+    return "".join(items)
+
+
+def scene_html(name, alt, url_prefix, *, legend=(), interactive=True, media="png"):
+    """The HTML of one scene: static picture, and the interactive view on demand.
+
+    Parameters
+    ----------
+    name : str
+        Scene name; the files are ``<name>.png``, ``<name>.vtksz`` (and
+        ``<name>.gif`` for an animation) under `url_prefix`.
+    alt : str
+        Alt text of the picture (what it shows), also the iframe's title.
+    url_prefix : str
+        URL of the scene directory relative to the page, ending in ``/``.
+    legend : sequence of (str, str)
+        Label and colour of each object, shown under the picture.
+    interactive : bool, optional
+        Whether there is a ``.vtksz`` and a "Rotate in 3D" button.
+    media : {"png", "gif"}, optional
+        The picture's file type.
+
+    Returns
+    -------
+    str
+        An HTML fragment (no external resources; inline style and a one-line
+        inline click handler, no ``<script>`` file).
+
+    Examples
+    --------
+    >>> h = scene_html("rodrigues", "A vector r rotated about n", "../_static/scenes/")
+    >>> 'title="Interactive 3D view: A vector r rotated about n"' in h
+    True
+    >>> 'src="../_static/scenes/rodrigues.png"' in h
+    True
+    """
+    esc_alt = html.escape(alt, quote=True)
+    src = f"{url_prefix}{name}.{media}"
+    width, height = WINDOW_SIZE
+    parts = [
+        _STYLE,
+        f'<div class="quatbook-scene" data-scene="{html.escape(name)}">',
+        f'<img src="{src}" alt="{esc_alt}" width="{width}" height="{height}" loading="lazy">',
+    ]
+    bar = []
+    if interactive:
+        viewer = f"{url_prefix}{VIEWER_NAME}?fileURL={name}.vtksz"
+        parts.append(
+            f'<iframe hidden data-src="{viewer}" title="Interactive 3D view: {esc_alt}"></iframe>'
+        )
+        bar.append(
+            f'<button type="button" aria-pressed="false" onclick="{html.escape(_TOGGLE)}">'
+            "Rotate in 3D</button>"
+        )
+        bar.append(f'<a href="{viewer}" target="_blank" rel="noopener">Full window</a>')
+    if legend:
+        bar.append(_legend_html(legend))
+    if bar:
+        parts.append('<p class="quatbook-scene-bar">' + " ".join(bar) + "</p>")
+    parts.append("</div>")
+    return "\n".join(parts)
+
+
+def find_book_root(start=None):
+    """The nearest directory at or above `start` (default: cwd) with a ``_config.yml``.
+
+    Returns None when there is none.
+    """
+    here = Path(start or Path.cwd()).resolve()
+    for d in (here, *here.parents):
+        if (d / "_config.yml").is_file():
+            return d
+    return None
+
+
+def _static_dir(root):
+    """The book's first ``html_static_path`` (from _config.yml), or None."""
+    try:
+        import yaml
+
+        config = yaml.safe_load((root / "_config.yml").read_text(encoding="utf-8")) or {}
+        paths = ((config.get("sphinx") or {}).get("config") or {}).get("html_static_path")
+    except Exception:  # a malformed config is the build's business, not ours
+        return None
+    if paths:
+        return root / paths[0]
+    return None
+
+
+def default_output_dir(cwd=None):
+    """Where :func:`~quatbook.scenes.show_scene` writes files.
+
+    ``<static>/scenes`` where ``<static>`` is the first ``html_static_path``
+    of the book's ``_config.yml`` (the book's files are copied from there to
+    ``_build/html/_static/``); ``<cwd>/_static/scenes`` when there is no book.
+    """
+    cwd = Path(cwd or Path.cwd()).resolve()
+    root = find_book_root(cwd)
+    static = _static_dir(root) if root is not None else None
+    if static is None:
+        static = cwd / "_static"
+    return static / "scenes"
+
+
+def default_url_prefix(cwd=None):
+    """URL of the built ``_static/scenes/`` relative to the page being executed.
+
+    A notebook executes in its own directory (``book/``) and its page is
+    built at the same relative place under ``_build/html`` (``book/x.html``),
+    so the prefix is the way from the notebook's directory up to the book's
+    root, then ``_static/scenes/``.
+    """
+    cwd = Path(cwd or Path.cwd()).resolve()
+    root = find_book_root(cwd) or cwd
+    up = os.path.relpath(root, cwd)
+    up = "" if up == "." else up.replace(os.sep, "/") + "/"
+    return f"{up}_static/scenes/"

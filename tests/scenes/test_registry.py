@@ -1,0 +1,117 @@
+"""Tests of quatbook.scenes: every registered scene renders, embeds and fits its budget."""
+
+import re
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from quatbook import scenes
+from quatbook.scenes import _render
+
+KB = 1024
+PNG_BUDGET = 250 * KB
+SCENE_BUDGET = 600 * KB
+ANIMATION_BUDGET = 3 * 1024 * KB
+#: A blank (single-colour) render has variance 0; any drawn object gives far more.
+MIN_PIXEL_STD = 8.0
+CHAPTERS = {"euler", "algebra", "matrix_forms", "rotation", "double_cover", "interpolation"}
+REQUIRED = {
+    "gimbal-general", "gimbal-lock", "gimbal-lost-freedom", "rodrigues",
+    "double-cover-antipodal", "double-cover-full-turn", "belt-trick", "hopf-fibration",
+    "slerp-vs-nlerp", "short-long-arc", "sequence-interpolation", "animation-slerp-vs-euler",
+}
+
+
+@pytest.fixture(scope="module")
+def written(tmp_path_factory):
+    out = tmp_path_factory.mktemp("scenes")
+    return out, scenes.write_all(out)
+
+
+def test_registry_has_every_scene_of_the_book():
+    missing = REQUIRED - set(scenes.SCENES)
+    assert not missing, f"scenes not registered yet: {sorted(missing)}"
+
+
+def test_registry_entries_name_a_chapter_and_say_what_they_show():
+    for name, scene in scenes.SCENES.items():
+        assert scene.name == name
+        assert scene.chapter in CHAPTERS, name
+        assert len(scene.alt.split()) >= 8, f"{name}: alt text too short to say what it shows"
+        assert scene.kind in {"3d", "animation"}
+
+
+def test_get_scene_unknown_name_lists_the_known_ones():
+    with pytest.raises(ValueError, match=r"Expected `name` to be one of .*'rodrigues'.*, got 'nope'\."):
+        scenes.get_scene("nope")
+
+
+def test_write_all_pngs_are_not_blank_and_within_budget(written):
+    out, files = written
+    for name, f in files.items():
+        image = np.asarray(Image.open(f["png"]).convert("RGB"), dtype=float)
+        assert image.std() > MIN_PIXEL_STD, f"{name}: blank render"
+        assert f["png"].stat().st_size <= PNG_BUDGET, name
+
+
+def test_write_all_interactive_and_animation_files_within_budget(written):
+    out, files = written
+    for name, f in files.items():
+        if "vtksz" in f:
+            assert 0 < f["vtksz"].stat().st_size <= SCENE_BUDGET, name
+        else:
+            assert 0 < f["gif"].stat().st_size <= ANIMATION_BUDGET, name
+
+
+def test_write_all_png_size_is_the_fixed_window(written):
+    out, files = written
+    for name, f in files.items():
+        assert Image.open(f["png"]).size == _render.WINDOW_SIZE, name
+
+
+def test_write_scene_is_deterministic(tmp_path):
+    a = scenes.write_scene("rodrigues", tmp_path / "a")["png"]
+    b = scenes.write_scene("rodrigues", tmp_path / "b")["png"]
+    pa = np.asarray(Image.open(a), dtype=float)
+    pb = np.asarray(Image.open(b), dtype=float)
+    assert np.abs(pa - pb).max() == 0
+
+
+def test_viewer_makes_no_request_to_another_host(tmp_path):
+    text = _render.write_viewer(tmp_path).read_text(encoding="utf-8")
+    assert "[16,32,96,160,196].forEach" not in text
+    for url in re.findall(r"""(?:src|href)\s*=\s*["'](https?://[^"']+)""", text):
+        pytest.fail(f"viewer loads {url}")
+
+
+def test_scene_html_has_titled_iframe_alt_text_and_only_relative_urls():
+    out = scenes.SceneOutput(scenes.get_scene("rodrigues"), {"png": None}, "../_static/scenes/")
+    h = out.html()
+    assert re.search(r'<iframe[^>]* title="Interactive 3D view: [^"]{20,}"', h)
+    assert re.search(r'<img[^>]* alt="[^"]{20,}"', h)
+    assert 'data-src="../_static/scenes/viewer.html?fileURL=rodrigues.vtksz"' in h
+    assert not re.search(r"""(?:src|href)=["']?(?:https?:)?//""", h)
+
+
+def test_scene_output_bundle_has_html_png_and_alt(tmp_path):
+    out = scenes.scene_output("rodrigues", output_dir=tmp_path, url_prefix="x/")
+    bundle = out._repr_mimebundle_()
+    assert set(bundle) == {"text/html", "image/png", "text/plain"}
+    assert bundle["text/plain"] == scenes.get_scene("rodrigues").alt
+    assert (tmp_path / "rodrigues.vtksz").is_file()
+    assert (tmp_path / "viewer.html").is_file()
+
+
+def test_default_url_prefix_climbs_from_the_notebook_to_the_book_root(tmp_path):
+    (tmp_path / "_config.yml").write_text("sphinx:\n  config:\n    html_static_path: [book/_static]\n")
+    (tmp_path / "book").mkdir()
+    assert _render.default_url_prefix(tmp_path / "book") == "../_static/scenes/"
+    assert _render.default_output_dir(tmp_path / "book") == (tmp_path / "book" / "_static" / "scenes").resolve()
+
+
+def test_add_arrow_zero_vector_raises():
+    p = _render.new_plotter()
+    with pytest.raises(ValueError, match="Expected `vector` to be nonzero"):
+        _render.add_arrow(p, (0, 0, 0), (0, 0, 0), "black")
+    p.close()
