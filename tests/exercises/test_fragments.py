@@ -44,6 +44,23 @@ WRONG = {
         ("answer = lambda t: [np.cos(t), np.sin(t), np.sin(t), np.cos(t)]", "non-unit"),
         ("answer = lambda t: 1 / 0", "raises"),
     ],
+    "ex-euler-matrix": [
+        ("answer = [[0, 0, 1], [1, 0, 0], [0, 1, 0]]", "transpose"),
+        ("answer = [[0, 0, -1], [-1, 0, 0], [0, 1, 0]]", "wrong-order"),
+        ("answer = np.eye(3)[:2]", "malformed"),
+    ],
+    "ex-euler-gimbal-lock": [
+        ("alpha, gamma = sp.symbols('alpha gamma')\nanswer = alpha - gamma", "sign"),
+        ("answer = 'alpha + gamma'", "malformed"),
+    ],
+    "ex-euler-angles-from-matrix": [
+        ("def angles(m):\n    return (np.arctan2(-m[1, 0], m[0, 0]), np.arcsin(m[2, 0]), np.arctan2(-m[2, 1], m[2, 2]))\n"
+         "answer = angles", "gimbal-lock"),
+        ("answer = lambda m: np.degrees((np.arctan2(-m[1, 0], m[0, 0]), np.arcsin(m[2, 0]), np.arctan2(-m[2, 1], m[2, 2])))",
+         "degrees"),
+        ("answer = lambda m: m[3]", "raises"),
+        ("answer = angles(np.eye(3))", "malformed"),
+    ],
 }
 
 EXPECTED_TEXT = {

@@ -32,6 +32,7 @@ __all__ = [
     "as_vector",
     "as_function",
     "call_student",
+    "as_returned",
     "as_sympy",
 ]
 
@@ -536,6 +537,30 @@ def call_student(function, *args):
         ) from None
 
 
+def as_returned(value, shape, what, context):
+    """Coerce what the student's function returned; a malformed value is the function's mistake.
+
+    Examples
+    --------
+    >>> as_returned([1, 2, 3], (3,), "three angles", "For the identity matrix")
+    array([1., 2., 3.])
+    >>> as_returned(None, (3,), "three angles", "For the identity matrix")
+    Traceback (most recent call last):
+    ...
+    quatbook.exercises._feedback.StudentError: For the identity matrix your function returned None, not three angles. Does it end with a return statement?
+    """
+    if value is Ellipsis:
+        raise Unanswered
+    if value is None:
+        raise StudentError(
+            f"{context} your function returned None, not {what}. Does it end with a return statement?"
+        )
+    try:
+        return as_array(value, shape, what=what)
+    except Malformed as error:
+        raise StudentError(f"{context} your function returned something unusable: {error}") from None
+
+
 def _short(value):
     if isinstance(value, np.ndarray):
         return np.array2string(value, precision=4, separator=", ")
@@ -584,7 +609,8 @@ def as_sympy(answer, what="a sympy expression"):
     for value in values:
         if value.has(sympy.nan, sympy.zoo, sympy.oo, -sympy.oo):
             raise Malformed(f"Expected {what}; yours contains NaN or an infinity.")
-        if isinstance(value, sympy.logic.boolalg.Boolean) or isinstance(value, sympy.Rel):
+        boolean = (sympy.logic.boolalg.BooleanAtom, sympy.logic.boolalg.BooleanFunction, sympy.Rel)
+        if isinstance(value, boolean):
             raise Malformed(
                 f"Expected {what}, got an equation or truth value ({value}); give the expression itself."
             )
