@@ -443,3 +443,81 @@ def default_url_prefix(cwd=None):
     up = os.path.relpath(root, cwd)
     up = "" if up == "." else up.replace(os.sep, "/") + "/"
     return f"{up}_static/scenes/"
+
+
+def body_parts(scale=1.0):
+    """A small aeroplane in its own frame: nose along +x, wings along y, fin along +z.
+
+    A body whose parts point three different ways shows its whole
+    orientation at a glance (a ball or a cube would hide some of it).
+
+    Parameters
+    ----------
+    scale : float, optional
+        Length of the fuselage.
+
+    Returns
+    -------
+    dict of str to pyvista.PolyData
+        ``fuselage``, ``wings``, ``fin`` (body frame, centred at the origin).
+    """
+    fuselage = pv.Cylinder(center=(0, 0, 0), direction=(1, 0, 0), radius=0.07, height=0.8,
+                           resolution=20)
+    nose = pv.Cone(center=(0.5, 0, 0), direction=(1, 0, 0), height=0.2, radius=0.07,
+                   resolution=20)
+    wings = pv.Box(bounds=(-0.15, 0.1, -0.45, 0.45, -0.015, 0.015))
+    tail = pv.Box(bounds=(-0.4, -0.3, -0.18, 0.18, -0.012, 0.012))
+    fin = pv.Box(bounds=(-0.4, -0.26, -0.012, 0.012, 0.0, 0.26))
+    parts = {
+        "fuselage": (fuselage + nose).triangulate(),
+        "wings": (wings + tail).triangulate(),
+        "fin": fin.triangulate(),
+    }
+    for mesh in parts.values():
+        mesh.points *= scale
+    return parts
+
+
+BODY_COLORS = {"fuselage": PALETTE["blue"], "wings": PALETTE["sky"], "fin": PALETTE["vermillion"]}
+
+
+def add_body(plotter, q, *, offset=(0.0, 0.0, 0.0), scale=1.0, name="body", opacity=1.0,
+             colors=None):
+    """Draw the aeroplane of :func:`body_parts` turned by the unit quaternion `q`.
+
+    The points are turned with :func:`quatbook.rotate` (``v -> q v q̄``), then
+    shifted by `offset`.
+
+    Parameters
+    ----------
+    plotter : pyvista.Plotter
+        Target plotter.
+    q : array_like, shape (4,)
+        Orientation, scalar-first.
+    offset : array_like, shape (3,), optional
+        Position of the body's centre.
+    scale : float, optional
+        Size.
+    name : str, optional
+        Prefix of the actor names (``<name>-fuselage`` ...).
+    opacity : float, optional
+        Opacity (ghost poses use less than 1).
+    colors : dict, optional
+        Colour of each part (default :data:`BODY_COLORS`).
+
+    Returns
+    -------
+    dict of str to pyvista.PolyData
+        The turned parts.
+    """
+    import quatbook as qb
+
+    colors = colors or BODY_COLORS
+    turned = {}
+    for part, mesh in body_parts(scale).items():
+        mesh = mesh.copy()
+        mesh.points = qb.rotate(np.asarray(q, dtype=float), mesh.points) + np.asarray(offset, float)
+        plotter.add_mesh(mesh, color=colors[part], name=f"{name}-{part}", opacity=opacity,
+                         smooth_shading=False)
+        turned[part] = mesh
+    return turned
