@@ -61,6 +61,22 @@ WRONG = {
         ("answer = lambda m: m[3]", "raises"),
         ("answer = angles(np.eye(3))", "malformed"),
     ],
+    "ex-algebra-product": [
+        ("answer = [0, 0, 12, 6]", "wrong-order"),
+        ("answer = [6, 0, 12, 0]", "scalar-last"),
+        ("answer = '6i + 12k'", "malformed"),
+    ],
+    "ex-algebra-inverse": [
+        ("answer = [s, -x, -y, -z]", "conjugate-only"),
+        ("answer = sp.Matrix([s, -x, -y, -z]) / sp.sqrt(s**2 + x**2 + y**2 + z**2)", "norm-not-squared"),
+        ("answer = sp.Matrix([s, -x, -y, sp.Symbol('w')])", "malformed"),
+    ],
+    "ex-algebra-multiply-function": [
+        ("def qmul(p, q):\n    return np.concatenate([[p[0] * q[0] - p[1:] @ q[1:]], p[0] * q[1:] + q[0] * p[1:] "
+         "+ np.cross(q[1:], p[1:])])\nanswer = qmul", "wrong-order"),
+        ("answer = lambda p: p", "raises"),
+        ("answer = qmul(np.eye(4)[1], np.eye(4)[2])", "malformed"),
+    ],
 }
 
 EXPECTED_TEXT = {
