@@ -141,7 +141,7 @@ def test_show_renders_every_step_with_a_check_mark():
 
 def test_show_twin_marks_the_rejected_step_and_shows_the_residual():
     latex = proofs.show_twin("prop-nonunit-rotation")._repr_latex_()
-    assert r"\boldsymbol{\times}" in latex
+    assert r"\text{✗}" in latex
     assert "residual" in latex
     assert r"\nu^{2}" in latex  # the residual keeps its denominator ‖p‖²
 

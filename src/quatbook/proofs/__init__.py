@@ -94,7 +94,7 @@ def get_claim(label):
 
     Examples
     --------
-    >>> get_claim("thm-foo")
+    >>> get_claim("thm-foo")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
     ValueError: Unknown claim label 'thm-foo'; known labels: ...

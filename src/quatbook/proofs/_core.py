@@ -59,6 +59,9 @@ class Word:
     sign: int
     letters: str
 
+    def plain(self) -> str:
+        return ("-" if self.sign < 0 else "") + (self.letters or "1")
+
     def latex(self) -> str:
         body = "".join(rf"\mathbf{{{c}}}" for c in self.letters) or "1"
         return ("-" if self.sign < 0 else "") + body
@@ -443,7 +446,7 @@ def check_step(step: Step) -> StepResult:
     if step.method == "rewriting":
         ok = _rewrites(step.lhs, step.rhs, step.rules)
         residual = 0 if ok else (
-            f"no single relation rewrites {step.lhs.latex()} into {step.rhs.latex()}"
+            f"no single relation rewrites {step.lhs.plain()} into {step.rhs.plain()}"
         )
         return StepResult(step, ok, residual)
     lhs, rhs = step.lhs, step.rhs

@@ -23,7 +23,7 @@ def _tex(obj) -> str:
 
 
 def _text(s: str) -> str:
-    s = s.replace("\\", "").replace("{", r"\{").replace("}", r"\}")
+    s = s.replace("\\", "").replace("{", "").replace("}", "")
     for ch in "#$%&_":
         s = s.replace(ch, "\\" + ch)
     return r"\text{" + s + "}"
@@ -48,7 +48,7 @@ def _relation(step) -> str:
     return "="
 
 
-def _step_rows(results, mark_ok=r"\checkmark", mark_bad=r"\boldsymbol{\times}"):
+def _step_rows(results, mark_ok=r"\checkmark", mark_bad=r"\text{✗}"):
     rows = []
     previous_rhs = object()
     for r in results:
@@ -116,7 +116,7 @@ def render_twin(result: ClaimResult) -> LatexBlock:
     rows += _step_rows(result.twin_steps)
     bad = result.twin_failure()
     rows.append("&" + _text("rejected: the first line that does not follow is marked")
-                + r" && \boldsymbol{\times}" if bad else "&" + _text("ACCEPTED (defect)") + " &&")
+                + r" && \text{✗}" if bad else "&" + _text("ACCEPTED (defect)") + " &&")
     plain = f"{c.label} twin: {t.description} -> {'rejected' if bad else 'ACCEPTED'}"
     return LatexBlock(rows, plain)
 

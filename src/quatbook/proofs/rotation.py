@@ -183,7 +183,7 @@ def _nonunit_rotation():
     tex = [r"p\,\mathbf r\,p^{-1}", r"p\,\mathbf r\,\frac{\bar p}{\|p\|^2}",
            r"\frac{p}{\|p\|}\,\mathbf r\,\frac{\bar p}{\|p\|}"]
     steps = [
-        Step(lines[0], lines[1], "Groebner", "p^{-1} = p̄/‖p‖²", hypotheses=hyp,
+        Step(lines[0], lines[1], "Groebner", "p⁻¹ = p̄/‖p‖²", hypotheses=hyp,
              lhs_latex=tex[0], rhs_latex=tex[1]),
         Step(lines[1], lines[2], "expand", "split the real factor",
              lhs_latex=tex[1], rhs_latex=tex[2]),
