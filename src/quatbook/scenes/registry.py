@@ -46,3 +46,36 @@ _register(Scene(
     chapter="euler",
     legend=gimbal.LEGEND_FREEDOM,
 ))
+
+from . import double_cover  # noqa: E402
+
+_register(Scene(
+    name="double-cover-antipodal",
+    builder=double_cover.build_double_cover_antipodal,
+    alt=("Two copies of an aeroplane side by side, both ending in the same pose: on the left it is "
+         "turned by q, 100 degrees about the axis n (short blue arc of its nose); on the right by "
+         "minus q, 260 degrees about the opposite axis minus n (long vermillion arc). Faded grey "
+         "copies show the common starting pose."),
+    chapter="double_cover",
+    legend=double_cover.LEGEND_ANTIPODAL,
+))
+_register(Scene(
+    name="double-cover-full-turn",
+    builder=double_cover.build_double_cover_full_turn,
+    alt=("A circle of unit quaternions through 1 and minus 1 (the plane of 1 and the axis n); "
+         "along its upper half, from 1 on the right to minus 1 on the left, nine aeroplanes show "
+         "the body turned by q(s) for s from 0 to 2 pi: the body makes one full turn and ends in "
+         "its starting pose although the quaternion has gone from 1 to minus 1."),
+    chapter="double_cover",
+    legend=double_cover.LEGEND_FULL_TURN,
+))
+_register(Scene(
+    name="belt-trick",
+    builder=double_cover.build_belt_trick,
+    alt=("Five two-coloured belts, each from a grey wall on the left to a grey plate on the right: "
+         "the top one twisted once (360 degrees), which cannot be undone with the ends fixed; "
+         "below it a belt twisted twice (720 degrees) and three stages of a deformation with the "
+         "ends fixed, ending in a flat, untwisted belt."),
+    chapter="double_cover",
+    legend=double_cover.LEGEND_BELT,
+))
