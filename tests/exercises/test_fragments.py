@@ -77,11 +77,27 @@ WRONG = {
         ("answer = lambda p: p", "raises"),
         ("answer = qmul(np.eye(4)[1], np.eye(4)[2])", "malformed"),
     ],
+    "ex-matrix-forms-complex-matrix": [
+        ("answer = [[1 + 2j, -3 + 4j], [3 + 4j, 1 - 2j]]", "transpose"),
+        ("answer = [[1 - 2j, 3 - 4j], [-3 - 4j, 1 + 2j]]", "sign"),
+        ("answer = np.eye(4)", "malformed"),
+    ],
+    "ex-matrix-forms-determinant": [
+        ("answer = sp.sqrt(s**2 + x**2 + y**2 + z**2)", "not-squared"),
+        ("answer = 's**2 + x**2 + y**2 + z**2'", "malformed"),
+    ],
+    "ex-matrix-forms-left-matrix": [
+        ("answer = lambda q: left_matrix(q).T", "transpose"),
+        ("def right(q):\n    s, x, y, z = q\n    return np.array([[s, -x, -y, -z], [x, s, z, -y], [y, -z, s, x], "
+         "[z, y, -x, s]])\nanswer = right", "wrong-order"),
+        ("answer = lambda q: np.eye(3)", "malformed-return"),
+    ],
 }
 
 EXPECTED_TEXT = {
     "malformed": "Cannot check this answer",
     "raises": "Your function raised",
+    "malformed-return": "your function returned something unusable",
     "unanswered": "Not answered yet",
 }
 

@@ -1,0 +1,214 @@
+"""Exercises for the chapter on matrix forms of quaternions: complex 2×2 and real 4×4 matrices.
+
+Quaternions are scalar-first ``(w, x, y, z)`` = ``s + x i + y j + z k``. The
+lecture represents ``1, i, j, k`` by the complex matrices
+``I, [[i, 0], [0, -i]], [[0, 1], [-1, 0]], [[0, i], [i, 0]]``, so that
+``s + x i + y j + z k = [[g, h], [-h̄, ḡ]]`` with ``g = s + x i``, ``h = y + z i``.
+
+Exercises
+---------
+ex-matrix-forms-complex-matrix
+    :func:`check_complex_matrix`: the complex 2×2 matrix of 1 + 2i + 3j + 4k.
+ex-matrix-forms-determinant
+    :func:`check_determinant`: its determinant for a general q, symbolically (the norm is multiplicative).
+ex-matrix-forms-left-matrix
+    :func:`check_left_matrix`: a program for the real 4×4 matrix L(q) with L(q) p = q p.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+import quatbook as qb
+
+from ._feedback import Feedback, Malformed, as_array, as_function, as_returned, as_sympy, call_student, checker
+
+__all__ = ["check_complex_matrix", "check_determinant", "check_left_matrix", "complex_matrix", "Q"]
+
+Q = np.array([1.0, 2.0, 3.0, 4.0])
+#: Tolerance for hand-computed entries and for programs.
+TOL = 1e-6
+_RNG_SEED = 2026
+_UNITS = np.array([
+    [[1, 0], [0, 1]],
+    [[1j, 0], [0, -1j]],
+    [[0, 1], [-1, 0]],
+    [[0, 1j], [1j, 0]],
+])
+
+
+def complex_matrix(q):
+    """The lecture's complex 2×2 matrix of q = (s, x, y, z): s·1 + x·i + y·j + z·k.
+
+    Examples
+    --------
+    >>> complex_matrix([1, 2, 3, 4])
+    array([[ 1.+2.j,  3.+4.j],
+           [-3.+4.j,  1.-2.j]])
+    """
+    return np.tensordot(np.asarray(q, dtype=float), _UNITS, axes=1)
+
+
+@checker("ex-matrix-forms-complex-matrix")
+def check_complex_matrix(answer):
+    """Check the complex 2×2 matrix of q = 1 + 2i + 3j + 4k.
+
+    Parameters
+    ----------
+    answer : array_like, shape (2, 2), complex
+        Python complex numbers (``1 + 2j``), numpy arrays or sympy (``1 + 2*sp.I``).
+
+    Returns
+    -------
+    Feedback
+
+    Examples
+    --------
+    >>> check_complex_matrix([[1 + 2j, 3 + 4j], [-3 + 4j, 1 - 2j]]).correct
+    True
+    >>> check_complex_matrix([[1 + 2j, 4 + 3j], [-4 + 3j, 1 - 2j]]).mistake
+    'swapped'
+    """
+    exercise = "ex-matrix-forms-complex-matrix"
+    try:
+        m = as_array(answer, (2, 2), what="a complex 2×2 matrix", allow_complex=True)
+    except Malformed as error:
+        if "(4, 4)" in str(error):
+            raise Malformed(f"{error} This exercise asks for the complex 2×2 form, not the real 4×4 one.") from None
+        raise
+    expected = complex_matrix(Q)
+    g, h = expected[0]
+    if np.allclose(m, expected, atol=TOL):
+        return Feedback.correct_answer(exercise, "This is the matrix [[g, h], [-h̄, ḡ]] of q.")
+    variants = [
+        ("transpose", expected.T, "This is the transpose of the matrix of q."),
+        ("inverse", expected.conj().T, "This is the matrix of q̄ (the conjugate transpose)."),
+        ("sign", expected.conj(), "Every i has the wrong sign: the unit i is [[i, 0], [0, -i]]."),
+        ("swapped", complex_matrix([1, 2, 4, 3]), "You took h = z + y i; the lecture has h = y + z i."),
+        ("swapped", np.array([[h, g], [-g.conjugate(), h.conjugate()]]), "g and h are swapped: g = s + x i, h = y + z i."),
+    ]
+    for code, variant, message in variants:
+        if np.allclose(m, variant, atol=TOL):
+            return Feedback.wrong(exercise, message, mistake=code)
+    return Feedback.wrong(
+        exercise,
+        "This is not the matrix of q.",
+        "Add up 1·I + 2·[[i, 0], [0, -i]] + 3·[[0, 1], [-1, 0]] + 4·[[0, i], [i, 0]].",
+    )
+
+
+@checker("ex-matrix-forms-determinant")
+def check_determinant(answer):
+    """Check the determinant of the complex matrix of a general q = (s, x, y, z), symbolically.
+
+    Parameters
+    ----------
+    answer : sympy expression
+        In the symbols named ``s, x, y, z``; every equivalent form is right.
+
+    Returns
+    -------
+    Feedback
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> s, x, y, z = sp.symbols("s x y z")
+    >>> check_determinant(s**2 + x**2 + y**2 + z**2).correct
+    True
+    >>> check_determinant(sp.sqrt(s**2 + x**2 + y**2 + z**2)).mistake
+    'not-squared'
+    """
+    import sympy as sp
+
+    exercise = "ex-matrix-forms-determinant"
+    expr = as_sympy(answer)
+    if isinstance(expr, sp.MatrixBase):
+        raise Malformed("Expected the determinant, one expression in s, x, y, z, not a matrix.")
+    symbols = dict(zip("sxyz", sp.symbols("s x y z", real=True)))
+    unknown = sorted(str(v) for v in expr.free_symbols if str(v) not in symbols)
+    if unknown:
+        raise Malformed(f"Use only the symbols s, x, y, z; yours contains {', '.join(unknown)}.")
+    expr = expr.subs({v: symbols[str(v)] for v in expr.free_symbols})
+    s, x, y, z = symbols.values()
+    det = sp.expand(sp.Matrix([[s + sp.I * x, y + sp.I * z], [-y + sp.I * z, s - sp.I * x]]).det())
+
+    def equal(a, b):
+        return sp.simplify(sp.expand(a - b)) == 0
+
+    if equal(expr, det):
+        return Feedback.correct_answer(
+            exercise,
+            "det = s² + x² + y² + z² = ‖q‖² (checked by sympy). As det(AB) = det A det B, "
+            "‖pq‖² = ‖p‖² ‖q‖².",
+        )
+    if equal(expr, sp.sqrt(det)):
+        return Feedback.wrong(exercise, "This is ‖q‖.", mistake="not-squared")
+    if equal(expr, -det):
+        return Feedback.wrong(exercise, "The sign is wrong: det [[a, b], [c, d]] = ad - bc.", mistake="sign")
+    return Feedback.wrong(
+        exercise,
+        "This is not the determinant.",
+        "det [[g, h], [-h̄, ḡ]] = g ḡ + h h̄ = |g|² + |h|² with g = s + x i, h = y + z i.",
+    )
+
+
+def _printed(q):
+    s, x, y, z = q
+    return np.array([[s, -x, z, -y], [x, s, y, z], [-z, -y, s, x], [y, -z, -x, s]])
+
+
+@checker("ex-matrix-forms-left-matrix")
+def check_left_matrix(answer):
+    """Check a function ``L(q)`` returning the real 4×4 matrix with ``L(q) @ p == q p``, scalar first.
+
+    Parameters
+    ----------
+    answer : callable
+        Takes a numpy array of shape (4,), returns an array of shape (4, 4).
+
+    Returns
+    -------
+    Feedback
+
+    Examples
+    --------
+    >>> def left(q):
+    ...     s, x, y, z = q
+    ...     return np.array([[s, -x, -y, -z], [x, s, -z, y], [y, z, s, -x], [z, -y, x, s]])
+    >>> check_left_matrix(left).correct
+    True
+    >>> check_left_matrix(lambda q: left(q).T).mistake
+    'transpose'
+    """
+    exercise = "ex-matrix-forms-left-matrix"
+    function = as_function(answer, what="a function L(q) returning a 4×4 matrix")
+    rng = np.random.default_rng(_RNG_SEED)
+    basis = np.eye(4)
+    for q in list(basis) + list(rng.normal(size=(8, 4))):
+        context = f"For q = {q.round(4).tolist()}"
+        got = as_returned(call_student(function, q.copy()), (4, 4), "a 4×4 matrix", context)
+        left = np.column_stack([qb.multiply(q, e) for e in basis])
+        if np.allclose(got, left, atol=TOL):
+            continue
+        if np.allclose(got, _printed(q), atol=TOL):
+            return Feedback.wrong(
+                exercise,
+                f"{context} this is the 4×4 matrix as printed in the lecture, which is not L(q).",
+                "The printed matrix has a misprint (see the errata); derive L(q) from its columns: "
+                "column k of L(q) is q times the k-th unit 1, i, j, k.",
+            )
+        right = np.column_stack([qb.multiply(e, q) for e in basis])
+        if np.allclose(got, right, atol=TOL):
+            return Feedback.wrong(
+                exercise, f"{context} your matrix multiplies on the other side: L(q) p = p q.",
+                mistake="wrong-order",
+            )
+        if np.allclose(got, left.T, atol=TOL):
+            return Feedback.wrong(exercise, f"{context} your matrix is the transpose of L(q).", mistake="transpose")
+        return Feedback.wrong(
+            exercise,
+            f"{context} L(q) p differs from q p.",
+            "Column k of L(q) is the product q e_k with the units e_0 = 1, e_1 = i, e_2 = j, e_3 = k.",
+        )
+    return Feedback.correct_answer(exercise, "L(q) p = q p for every test quaternion: the columns are q·1, q·i, q·j, q·k.")
