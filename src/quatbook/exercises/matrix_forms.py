@@ -185,30 +185,39 @@ def check_left_matrix(answer):
     function = as_function(answer, what="a function L(q) returning a 4×4 matrix")
     rng = np.random.default_rng(_RNG_SEED)
     basis = np.eye(4)
-    for q in list(basis) + list(rng.normal(size=(8, 4))):
+    tests = list(basis) + list(rng.normal(size=(8, 4)))
+    got = []
+    for q in tests:
         context = f"For q = {q.round(4).tolist()}"
-        got = as_returned(call_student(function, q.copy()), (4, 4), "a 4×4 matrix", context)
-        left = np.column_stack([qb.multiply(q, e) for e in basis])
-        if np.allclose(got, left, atol=TOL):
-            continue
-        if np.allclose(got, _printed(q), atol=TOL):
-            return Feedback.wrong(
-                exercise,
-                f"{context} this is the 4×4 matrix as printed in the lecture, which is not L(q).",
-                "The printed matrix has a misprint (see the errata); derive L(q) from its columns: "
-                "column k of L(q) is q times the k-th unit 1, i, j, k.",
-            )
-        right = np.column_stack([qb.multiply(e, q) for e in basis])
-        if np.allclose(got, right, atol=TOL):
-            return Feedback.wrong(
-                exercise, f"{context} your matrix multiplies on the other side: L(q) p = p q.",
-                mistake="wrong-order",
-            )
-        if np.allclose(got, left.T, atol=TOL):
-            return Feedback.wrong(exercise, f"{context} your matrix is the transpose of L(q).", mistake="transpose")
+        got.append(as_returned(call_student(function, q.copy()), (4, 4), "a 4×4 matrix", context))
+    models = {
+        "left": [np.column_stack([qb.multiply(q, e) for e in basis]) for q in tests],
+        "right": [np.column_stack([qb.multiply(e, q) for e in basis]) for q in tests],
+        "printed": [_printed(q) for q in tests],
+    }
+    models["transpose"] = [m.T for m in models["left"]]
+
+    def fits(name):
+        return all(np.allclose(g, m, atol=TOL) for g, m in zip(got, models[name]))
+
+    if fits("printed"):
         return Feedback.wrong(
             exercise,
-            f"{context} L(q) p differs from q p.",
-            "Column k of L(q) is the product q e_k with the units e_0 = 1, e_1 = i, e_2 = j, e_3 = k.",
+            "This is the 4×4 matrix as printed in the lecture, which is not L(q).",
+            "The printed matrix has a misprint (see the errata); derive L(q) from its columns: "
+            "column k of L(q) is q times the k-th unit 1, i, j, k.",
         )
+    if fits("right"):
+        return Feedback.wrong(
+            exercise, "Your matrix multiplies on the other side: it gives p q, not q p.", mistake="wrong-order"
+        )
+    if fits("transpose"):
+        return Feedback.wrong(exercise, "Your matrix is the transpose of L(q).", mistake="transpose")
+    for q, g, m in zip(tests, got, models["left"]):
+        if not np.allclose(g, m, atol=TOL):
+            return Feedback.wrong(
+                exercise,
+                f"For q = {q.round(4).tolist()} L(q) p differs from q p.",
+                "Column k of L(q) is the product q e_k with the units e_0 = 1, e_1 = i, e_2 = j, e_3 = k.",
+            )
     return Feedback.correct_answer(exercise, "L(q) p = q p for every test quaternion: the columns are q·1, q·i, q·j, q·k.")
