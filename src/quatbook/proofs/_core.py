@@ -147,6 +147,7 @@ class StepResult:
     step: Step
     ok: bool
     residual: Any
+    note: str = ""  # what the procedure used (for rewriting: the relation applied)
 
     def residual_latex(self) -> str:
         if isinstance(self.residual, str):
@@ -397,10 +398,11 @@ def _tidy(expr):
 # ------------------------------------------------------------------------------ checks
 
 
-def _rewrites(a: Word, b: Word, rules) -> bool:
+def _rewrites(a: Word, b: Word, rules):
+    """The relation ``(u, v)`` whose one application turns ``a`` into ``b``, or None."""
     for u, v in rules:
         for (x, y) in ((u, v), (v, u)):
-            # x.letters -> y.letters with sign factor x.sign * y.sign
+            # replacing x.letters by y.letters multiplies the sign by x.sign * y.sign
             factor = x.sign * y.sign
             start = 0
             while True:
@@ -409,12 +411,11 @@ def _rewrites(a: Word, b: Word, rules) -> bool:
                     break
                 new = a.letters[:pos] + y.letters + a.letters[pos + len(x.letters):]
                 if new == b.letters and a.sign * factor == b.sign:
-                    return True
-                if not x.letters:  # the empty word occurs at every position
-                    if pos >= len(a.letters):
-                        break
+                    return (u, v)
+                if pos >= len(a.letters):
+                    break
                 start = pos + 1
-    return False
+    return None
 
 
 def _scalar_residual(lhs, rhs, step: Step):
@@ -444,11 +445,11 @@ def check_step(step: Step) -> StepResult:
     (False, 2)
     """
     if step.method == "rewriting":
-        ok = _rewrites(step.lhs, step.rhs, step.rules)
-        residual = 0 if ok else (
-            f"no single relation rewrites {step.lhs.plain()} into {step.rhs.plain()}"
-        )
-        return StepResult(step, ok, residual)
+        rule = _rewrites(step.lhs, step.rhs, step.rules)
+        if rule is None:
+            return StepResult(step, False, f"no single relation rewrites {step.lhs.plain()} "
+                                           f"into {step.rhs.plain()}")
+        return StepResult(step, True, 0, note=f"{rule[0].plain()} = {rule[1].plain()}")
     lhs, rhs = step.lhs, step.rhs
     if step.subs:
         lhs = lhs.xreplace(dict(step.subs)) if _is_matrix(lhs) else sp.sympify(lhs).xreplace(dict(step.subs))

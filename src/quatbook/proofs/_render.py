@@ -12,6 +12,7 @@ import sympy as sp
 from quatbook.proofs._core import ClaimResult, StepResult, Word
 
 MAX_RESIDUAL_CHARS = 600
+MAX_LISTED_HYPOTHESES = 3
 
 
 def _tex(obj) -> str:
@@ -55,19 +56,19 @@ def _step_rows(results, mark_ok=r"\checkmark", mark_bad=r"\text{✗}"):
         s = r.step
         lhs = s.lhs_latex if s.lhs_latex is not None else _tex(s.lhs)
         rhs = s.rhs_latex if s.rhs_latex is not None else _tex(s.rhs)
-        why = s.reason + (" " if s.reason else "") + f"[{s.method}]"
-        if s.hypotheses:
-            why += "; given " + ", ".join(f"{sp.latex(h)} = 0" for h in s.hypotheses)
-            why_tex = _text(s.reason + (" " if s.reason else "") + f"[{s.method}]") + (
-                r"\ \text{given}\ " + ",\\ ".join(f"{sp.latex(h)} = 0" for h in s.hypotheses)
-            )
-        else:
-            why_tex = _text(why)
+        reason = s.reason
+        if r.note:
+            reason = (reason + ", " if reason else "") + "by " + r.note
+        why_tex = _text(reason + (" " if reason else "") + f"[{s.method}]")
+        if len(s.hypotheses) > MAX_LISTED_HYPOTHESES:
+            why_tex += r"\ " + _text(f"(modulo the {len(s.hypotheses)} generators of the ideal)")
+        elif s.hypotheses:
+            why_tex += r"\ \text{given}\ " + ",\\ ".join(f"{sp.latex(h)} = 0" for h in s.hypotheses)
         mark = mark_ok if r.ok else mark_bad
         if s.latex is not None:
             body = s.latex
             rows.append(f"&{body} && {mark}\\ {why_tex}")
-        elif s.lhs is previous_rhs:
+        elif s.lhs is previous_rhs or (isinstance(s.lhs, Word) and s.lhs == previous_rhs):
             rows.append(f"&{_relation(s)} {rhs} && {mark}\\ {why_tex}")
         else:
             rows.append(f"&{lhs} \\\\ &{_relation(s)} {rhs} && {mark}\\ {why_tex}")

@@ -30,7 +30,7 @@ def table_matrix(values):
 
 def _derivation_steps(name, words, known):
     return [
-        Step(a, b, "rewriting", f"derive {name}", rules=tuple(known))
+        Step(a, b, "rewriting", "", rules=tuple(known))
         for a, b in zip(words, words[1:])
     ]
 
