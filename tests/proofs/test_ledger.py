@@ -90,7 +90,20 @@ def test_trig_substitution_decides_double_angles_and_rejects_half_angle_slips():
 def test_groebner_membership_depends_on_the_hypotheses():
     a, b = sp.symbols("a b")
     assert check_step(Step(a**2 * b + b**3, b, "Groebner", hypotheses=(a**2 + b**2 - 1,))).ok
-    assert not check_step(Step(a**2 * b + b**3, b, "Groebner")).ok
+    assert not check_step(Step(a**2 * b + b**3, b, "Groebner", hypotheses=(a**2 - 1,))).ok
+
+
+def test_expand_treats_sines_and_cosines_as_independent():
+    t = sp.Symbol("t")
+    assert not check_step(Step(sp.sin(t) ** 2 + sp.cos(t) ** 2, 1, "expand")).ok
+    assert check_step(Step(sp.sin(t) ** 2 + sp.cos(t) ** 2, 1, "trig substitution")).ok
+
+
+def test_methods_check_their_hypotheses():
+    with pytest.raises(ValueError, match=r"Expected no hypotheses for method 'expand'"):
+        Step(x, x, "expand", hypotheses=(x - 1,))
+    with pytest.raises(ValueError, match=r"Expected hypotheses .* for method 'Groebner', got none"):
+        Step(x, x, "Groebner")
 
 
 def test_nonzero_step_fails_on_zero():

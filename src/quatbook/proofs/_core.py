@@ -105,6 +105,13 @@ class Step:
             raise ValueError(
                 f"Unknown method {self.method!r}; expected one of {', '.join(METHODS)}."
             )
+        if self.method in ("expand", "trigsimp") and self.hypotheses:
+            raise ValueError(
+                f"Expected no hypotheses for method {self.method!r} (use 'Groebner'), "
+                f"got {len(self.hypotheses)}."
+            )
+        if self.method == "Groebner" and not self.hypotheses:
+            raise ValueError("Expected hypotheses (the ideal's generators) for method 'Groebner', got none.")
 
 
 @dataclasses.dataclass
@@ -273,7 +280,7 @@ def _groebner(relations: tuple, gens: tuple):
     return sp.groebner(list(relations), *gens, order="grevlex")
 
 
-def _polynomialize(exprs, hypotheses):
+def _polynomialize(exprs, hypotheses, trig=True):
     """Turn trig functions and square roots into variables with their relations.
 
     Returns ``(polys, relations, back)`` where ``polys`` are the numerators of the
@@ -284,7 +291,7 @@ def _polynomialize(exprs, hypotheses):
     hypotheses = [sp.sympify(h) for h in hypotheses]
     everything = exprs + hypotheses
     trig_atoms = set()
-    for e in everything:
+    for e in everything if trig else ():
         trig_atoms |= e.atoms(sp.sin, sp.cos, sp.tan)
     back = {}
     relations = []
@@ -309,6 +316,7 @@ def _polynomialize(exprs, hypotheses):
             relations.append(S**2 + C**2 - 1)
             back[S] = sp.sin(s / scale[s])
             back[C] = sp.cos(s / scale[s])
+            back[f] = s / scale[s]
         everything = [e.xreplace(sub) for e in everything]
         leftover = set()
         for e in everything:
@@ -336,16 +344,18 @@ def _polynomialize(exprs, hypotheses):
     return polys[:n], relations + polys[n:], back
 
 
-def reduce_residual(expr, hypotheses=(), trig=False):
+def reduce_residual(expr, hypotheses=(), trig=True):
     """The remainder of ``expr`` modulo the ideal of ``hypotheses`` (and trig relations).
+
+    Sines and cosines (of angles linear in the symbols, with rational coefficients) and
+    square roots of rationals become polynomial variables tied by their relations; with
+    ``trig=False`` sines and cosines stay opaque symbols (plain expansion).
 
     Parameters
     ----------
     expr : sympy expression
     hypotheses : sequence of sympy expressions
         Polynomials assumed to vanish.
-    trig : bool
-        Whether sines and cosines are to be turned into polynomial variables.
 
     Returns
     -------
@@ -359,30 +369,28 @@ def reduce_residual(expr, hypotheses=(), trig=False):
     >>> reduce_residual(a**2 + b**2 - 1, [a**2 + b**2 - 1])
     0
     >>> t = sp.Symbol("t")
-    >>> reduce_residual(sp.sin(2*t) - 2*sp.sin(t)*sp.cos(t), trig=True)
+    >>> reduce_residual(sp.sin(2*t) - 2*sp.sin(t)*sp.cos(t))
     0
     """
-    if not trig:
-        if any(sp.sympify(e).has(sp.sin, sp.cos, sp.tan) for e in [expr, *hypotheses]):
-            trig = True
-    (poly,), relations, back = _polynomialize([expr], hypotheses)
+    (poly,), relations, back = _polynomialize([expr], hypotheses, trig=trig)
     (den,) = back.pop("denominators")
-    den = den.xreplace(back)
     if poly == 0:
         return sp.S.Zero
     relations = [r for r in relations if r != 0]
     if not relations:
-        return _tidy(poly.xreplace(back)) / den
+        return _tidy(poly.xreplace(back)) / den.xreplace(back)
     gens = set(poly.free_symbols)
     for r in relations:
         gens |= r.free_symbols
     gens = tuple(sorted(gens, key=lambda g: (str(g), g.dummy_index if isinstance(g, sp.Dummy) else 0)))
     G = _groebner(tuple(relations), gens)
     _, rem = G.reduce(poly)
+    if rem != 0 and den.free_symbols <= set(gens):
+        _, den = G.reduce(sp.expand(den))  # a nonzero denominator, in normal form
     rem = sp.expand(rem)
     if rem == 0:
         return sp.S.Zero
-    return _tidy(rem.xreplace(back)) / den
+    return _tidy(rem.xreplace(back)) / _tidy(den.xreplace(back))
 
 
 MAX_FACTOR_TERMS = 150
@@ -422,7 +430,7 @@ def _scalar_residual(lhs, rhs, step: Step):
     diff = sp.sympify(lhs) - sp.sympify(rhs)
     if step.method == "trigsimp":
         return sp.trigsimp(sp.expand(diff))
-    return reduce_residual(diff, step.hypotheses, trig=step.method == "trig substitution")
+    return reduce_residual(diff, step.hypotheses, trig=step.method != "expand")
 
 
 def check_step(step: Step) -> StepResult:
