@@ -43,6 +43,10 @@ __all__ = [
     "add_polyline",
     "add_points",
     "write_scene_files",
+    "export_vtksz",
+    "body_parts",
+    "add_body",
+    "label_font",
     "write_viewer",
     "scene_html",
     "find_book_root",
@@ -246,11 +250,58 @@ def write_scene_files(plotter, png_path, vtksz_path=None):
     written = [png_path]
     if vtksz_path is not None:
         vtksz_path = Path(vtksz_path)
-        data = plotter.trame.export_vtksz(filename=None)
-        vtksz_path.write_bytes(data)
+        vtksz_path.write_bytes(export_vtksz(plotter))
         written.append(vtksz_path)
     plotter.close()
     return tuple(written)
+
+
+def export_vtksz(plotter):
+    """The vtk.js scene of `plotter` as ``.vtksz`` bytes (a zip holding ``index.json``).
+
+    Equivalent to ``plotter.trame.export_vtksz(filename=None)``, which gives the
+    same ``index.json``, but calls trame-vtk's serializers directly: the trame
+    route starts a web server in a thread and its vtklocal module tries to
+    download VTK.wasm from gitlab.kitware.com (a failing DNS lookup and a
+    traceback in the notebook's output, offline). 2D actors (text labels) are
+    not serialised; the figure's colour key names the objects instead.
+
+    Parameters
+    ----------
+    plotter : pyvista.Plotter
+        A rendered or renderable plotter.
+
+    Returns
+    -------
+    bytes
+    """
+    import io
+    import json
+    import zipfile
+
+    from trame_vtk.modules.vtk.serializers import (SynchronizationContext, extract_array_hash,
+                                                   initialize_serializers, reference_id,
+                                                   serialize)
+
+    plotter.render()
+    initialize_serializers()
+    context = SynchronizationContext()
+    window = plotter.render_window
+    camera = window.GetRenderers().GetFirstRenderer().GetActiveCamera()
+    scene = serialize(None, window, reference_id(window), context, 1)
+    scene["extra"] = {"vtkRefId": reference_id(window), "centerOfRotation": camera.GetFocalPoint(),
+                      "camera": reference_id(camera)}
+    hashes = {}
+    for entry in extract_array_hash(scene):
+        key = entry.get("hash")
+        hashes[key] = dict(**entry, content=context.get_cached_data_array(key, False))
+    buffer = io.BytesIO()
+    with zipfile.ZipFile(buffer, "w") as archive:
+        # A fixed date keeps the archive byte-for-byte reproducible.
+        info = zipfile.ZipInfo("index.json", date_time=(2020, 1, 1, 0, 0, 0))
+        info.compress_type = zipfile.ZIP_DEFLATED
+        archive.writestr(info, json.dumps({"hashes": hashes, "scene": scene}))
+    return buffer.getvalue()
 
 
 def write_viewer(output_dir):

@@ -79,3 +79,17 @@ _register(Scene(
     chapter="double_cover",
     legend=double_cover.LEGEND_BELT,
 ))
+
+from . import hopf  # noqa: E402
+
+_register(Scene(
+    name="hopf-fibration",
+    builder=hopf.build_hopf_fibration,
+    alt=("Hopf fibres in stereographic projection: circles in blue, orange and green lie on three "
+         "nested tori, every two of them linked; a black unit circle runs through the middle of "
+         "the tori and a purple straight line (the fibre through minus 1) along their axis. Beside "
+         "them, the base sphere S2 shows each fibre's base point in the same colour, on three "
+         "circles of latitude and at the two poles."),
+    chapter="double_cover",
+    legend=hopf.LEGEND,
+))
