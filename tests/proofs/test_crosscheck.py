@@ -212,3 +212,22 @@ def test_gimbal_lock_numerically_depends_on_alpha_plus_gamma():
         down2 = qb.as_matrix(qb.from_euler("lecture", [a + s, -np.pi / 2, g + s]))
         np.testing.assert_allclose(up1, up2, atol=1e-12)
         np.testing.assert_allclose(down1, down2, atol=1e-12)
+
+
+def test_symbolic_product_matches_sympys_quaternion_class():
+    # an independent implementation: sympy.algebras.quaternion.Quaternion (scalar first)
+    from sympy.algebras.quaternion import Quaternion
+
+    product = Quaternion(*P) * Quaternion(*QQ)
+    expected = sp.Matrix([product.a, product.b, product.c, product.d]).applyfunc(sp.expand)
+    assert (Q.qmul(P, QQ) - expected).applyfunc(sp.expand) == sp.zeros(4, 1)
+
+
+def test_symbolic_rotation_matrix_matches_sympys_quaternion_class():
+    from sympy.algebras.quaternion import Quaternion
+
+    unit = Q.qnorm2(QQ)
+    expected = Quaternion(*QQ).to_rotation_matrix()
+    # sympy normalises by ‖q‖²; ours is the matrix of v -> q v q̄, which is ‖q‖² times it
+    difference = (Q.rotation_matrix(QQ) - unit * expected).applyfunc(sp.simplify)
+    assert difference == sp.zeros(3, 3)

@@ -211,3 +211,13 @@ def test_cli_exits_nonzero_when_a_claim_fails(monkeypatch, capsys):
     _register(monkeypatch, "thm-test-broken-cli", [Step(x + 1, x)], [Step(x, x + 1)])
     assert main(["verify", "thm-test-broken-cli"]) == 1
     assert "FAILED" in capsys.readouterr().out
+
+
+def test_cli_exits_nonzero_when_a_twin_is_accepted(monkeypatch, capsys):
+    from quatbook.__main__ import main
+
+    _register(monkeypatch, "thm-test-weak-cli", [Step(x**2, x * x)], [Step(x + x, 2 * x)])
+    assert main(["verify", "thm-test-weak-cli", "--json"]) == 1
+    data = json.loads(capsys.readouterr().out)
+    assert data["claims"][0]["status"] == "TWIN ACCEPTED"
+    assert data["failed"] == ["thm-test-weak-cli"]

@@ -90,7 +90,7 @@ def _real_form():
                  lhs_latex=r"M(\mathbf i)M(\mathbf j)", rhs_latex=r"-M(\mathbf k)"),
         ],
         Twin("the matrix as printed in the lecture is multiplicative",
-             [Step(P(I_) * P(J_), P(K_), "expand", "ij = k",
+             [Step(P(I_) * P(J_), P(K_), "expand", "the printed M(i)M(j) is M(k), as ij = k requires",
                    lhs_latex=r"M(\mathbf i)M(\mathbf j)", rhs_latex=r"M(\mathbf k)"),
               Step(P(p) * P(q), P(Q.qmul(p, q)), "expand", "multiplicative",
                    lhs_latex="M(p)M(q)", rhs_latex="M(pq)")],
