@@ -92,6 +92,23 @@ WRONG = {
          "[z, y, -x, s]])\nanswer = right", "wrong-order"),
         ("answer = lambda q: np.eye(3)", "malformed-return"),
     ],
+    "ex-double-cover-both-quaternions": [
+        ("answer = [q, q]", "minus-q"),
+        ("answer = [q, qb.conjugate(q)]", "inverse"),
+        ("answer = q", "malformed"),
+    ],
+    "ex-double-cover-matrix-of-q": [
+        ("answer = sp.Matrix([[1 - 2 * (y**2 + z**2), 2 * (x * y - s * z), 2 * (x * z + s * y)], "
+         "[2 * (x * y + s * z), 1 - 2 * (x**2 + z**2), 2 * (y * z - s * x)], "
+         "[2 * (x * z - s * y), 2 * (y * z + s * x), 1 - 2 * (x**2 + y**2)]]).T", "inverse"),
+        ("answer = sp.eye(2)", "malformed"),
+    ],
+    "ex-double-cover-fiber": [
+        ("answer = lambda p, t: fiber(p, t / 2)", "minus-q"),
+        ("answer = lambda p, t: qb.conjugate(fiber(p, t))", "inverse"),
+        ("def fiber(p, t):\n    a, b, c = p\n    q0 = np.array([1 + a, 0, -c, b]) / np.sqrt(2 * (1 + a))\n"
+         "    return qb.multiply(q0, [np.cos(t), np.sin(t), 0, 0])\nanswer = fiber", "raises"),
+    ],
 }
 
 EXPECTED_TEXT = {

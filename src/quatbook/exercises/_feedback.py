@@ -600,6 +600,14 @@ def as_sympy(answer, what="a sympy expression"):
         expr = answer
     elif isinstance(answer, numbers.Number):
         expr = sympy.sympify(answer)
+    elif isinstance(answer, (list, tuple, np.ndarray)):
+        try:
+            entries = np.array(answer, dtype=object)
+            if entries.ndim not in (1, 2) or any(isinstance(e, (str, bytes)) for e in entries.flat):
+                raise ValueError
+            expr = sympy.Matrix(entries.tolist()).applyfunc(lambda e: sympy.sympify(e, strict=True))
+        except (ValueError, TypeError, sympy.SympifyError):
+            raise Malformed(f"Expected {what}, got a list or array that is not a matrix of sympy expressions.") from None
     else:
         raise Malformed(f"Expected {what}, got {_describe(answer)}.")
     if isinstance(expr, sympy.MatrixBase):
