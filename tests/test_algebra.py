@@ -247,6 +247,11 @@ def test_log_of_positive_real():
     np.testing.assert_allclose(qb.log([np.e, 0, 0, 0]), [1, 0, 0, 0], atol=ATOL)
 
 
+def test_log_of_subnormal_real_is_finite():
+    # Regression: the limit factor 1/s overflowed and 0 * inf gave a NaN axis.
+    np.testing.assert_allclose(qb.log([5e-324, 0, 0, 0]), [np.log(5e-324), 0, 0, 0], rtol=RTOL)
+
+
 def test_log_near_identity_keeps_digits():
     # A rotation by 2e-10: arccos(cos(1e-10)) would give 0 or ~1.5e-8.
     for a in [1e-5, 1e-10, 1e-15, 1e-100]:

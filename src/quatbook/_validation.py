@@ -26,6 +26,7 @@ __all__ = [
     "broadcast_leading",
     "require_nonzero",
     "blockwise",
+    "flat_index",
     "BLOCK_SIZE",
 ]
 
@@ -273,7 +274,7 @@ def require_nonzero(n: np.ndarray, name: str, what: str = "quaternion") -> None:
         raise ValueError(f"Expected `{name}` to be a nonzero {what}, got a zero {what}{where}.")
 
 
-def blockwise(kernel, arrays, tails, out_tail, lead=None):
+def blockwise(kernel, arrays, tails, out_tail, lead=None, pass_start=False, pass_out=False):
     """Evaluate an elementwise `kernel` over broadcast arrays, one cache-sized block at a time.
 
     The numeric core writes its formulas component by component, as in the
@@ -295,6 +296,13 @@ def blockwise(kernel, arrays, tails, out_tail, lead=None):
         The trailing shape of one output entry.
     lead : tuple, optional
         The broadcast leading shape, if the caller already computed it.
+    pass_start : bool, optional
+        If True, call ``kernel(start, *blocks)`` with the flat index of the
+        block's first entry, so a kernel can report where bad input was
+        (``np.unravel_index(start + i, lead)``).
+    pass_out : bool, optional
+        If True, call ``kernel(..., out=block_of_output)``: the kernel writes
+        its result in place (saving a copy) instead of returning it.
 
     Returns
     -------
@@ -316,10 +324,34 @@ def blockwise(kernel, arrays, tails, out_tail, lead=None):
         np.broadcast_to(a, tuple(lead) + tuple(t)).reshape((size,) + tuple(t))
         for a, t in zip(arrays, tails)
     ]
-    if size <= BLOCK_SIZE:
-        return np.asarray(kernel(*flat), dtype=np.float64).reshape(tuple(lead) + tuple(out_tail))
+    out_shape = tuple(lead) + tuple(out_tail)
+
+    def call(start, blocks, out_block=None):
+        args = ((start,) if pass_start else ()) + tuple(blocks)
+        if pass_out:
+            kernel(*args, out=out_block)
+        elif out_block is None:
+            return kernel(*args)
+        else:
+            out_block[...] = kernel(*args)
+
+    if size <= BLOCK_SIZE and not pass_out:
+        return np.asarray(call(0, flat), dtype=np.float64).reshape(out_shape)
     out = np.empty((size,) + tuple(out_tail))
     for start in range(0, size, BLOCK_SIZE):
         stop = start + BLOCK_SIZE
-        out[start:stop] = kernel(*(f[start:stop] for f in flat))
-    return out.reshape(tuple(lead) + tuple(out_tail))
+        call(start, [f[start:stop] for f in flat], out[start:stop])
+    return out.reshape(out_shape)
+
+
+def flat_index(start: int, local: int, lead) -> tuple[int, ...]:
+    """The index in an array of leading shape `lead` of entry `local` of the block at `start`.
+
+    Examples
+    --------
+    >>> flat_index(8, 1, (3, 4))
+    (2, 1)
+    >>> flat_index(0, 0, ())
+    ()
+    """
+    return tuple(int(i) for i in np.unravel_index(start + local, lead)) if lead else ()

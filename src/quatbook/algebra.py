@@ -24,6 +24,7 @@ from ._validation import (
     as_vector,
     blockwise,
     broadcast_leading,
+    flat_index,
     require_nonzero,
 )
 
@@ -45,23 +46,24 @@ __all__ = [
 # or overflowed; such entries are rescaled by their largest component first.
 _SAFE_MIN = 2.0**-960
 _SAFE_MAX = 2.0**960
+# Quaternions whose squared norm is within this of 1 count as unit and are used
+# as given (bit for bit); the others are divided by their norm.
+_UNIT_SLACK = 8 * np.finfo(np.float64).eps
 
 
 def _lead(q: np.ndarray) -> tuple[int, ...]:
     return q.shape[:-1]
 
 
-def _hamilton(p: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """Hamilton product of two blocks of shape (b, 4), written as in the lecture."""
+def _hamilton(p: np.ndarray, q: np.ndarray, out: np.ndarray) -> None:
+    """Hamilton product of two blocks of shape (b, 4) into `out`, written as in the lecture."""
     s1, x1, y1, z1 = p[:, 0], p[:, 1], p[:, 2], p[:, 3]
     s2, x2, y2, z2 = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
-    out = np.empty((max(len(p), len(q)), 4))
     # (s1, v1) (s2, v2) = (s1 s2 - v1 . v2,  s1 v2 + s2 v1 + v1 x v2)
-    out[:, 0] = s1 * s2 - (x1 * x2 + y1 * y2 + z1 * z2)
-    out[:, 1] = s1 * x2 + s2 * x1 + (y1 * z2 - z1 * y2)
-    out[:, 2] = s1 * y2 + s2 * y1 + (z1 * x2 - x1 * z2)
-    out[:, 3] = s1 * z2 + s2 * z1 + (x1 * y2 - y1 * x2)
-    return out
+    np.subtract(s1 * s2, x1 * x2 + y1 * y2 + z1 * z2, out=out[:, 0])
+    np.add(s1 * x2 + s2 * x1, y1 * z2 - z1 * y2, out=out[:, 1])
+    np.add(s1 * y2 + s2 * y1, z1 * x2 - x1 * z2, out=out[:, 2])
+    np.add(s1 * z2 + s2 * z1, x1 * y2 - y1 * x2, out=out[:, 3])
 
 
 def multiply(p, q) -> np.ndarray:
@@ -101,7 +103,7 @@ def multiply(p, q) -> np.ndarray:
     p = as_quaternion(p, "p")
     q = as_quaternion(q, "q")
     lead = broadcast_leading([("p", _lead(p)), ("q", _lead(q))])
-    return blockwise(_hamilton, [p, q], [(4,), (4,)], (4,), lead)
+    return blockwise(_hamilton, [p, q], [(4,), (4,)], (4,), lead, pass_out=True)
 
 
 def conjugate(q) -> np.ndarray:
@@ -130,22 +132,78 @@ def conjugate(q) -> np.ndarray:
     return out
 
 
+def _sum_of_squares(q: np.ndarray) -> np.ndarray:
+    """Sum of squares of the components of a (b, k) block, written out over k.
+
+    Overflow to inf and underflow to 0 are expected here (callers rescale
+    those rows), so they do not warn.
+    """
+    with np.errstate(over="ignore", under="ignore"):
+        n2 = q[:, 0] * q[:, 0]
+        for c in range(1, q.shape[1]):
+            n2 += q[:, c] * q[:, c]
+    return n2
+
+
 def _norm_kernel(q: np.ndarray) -> np.ndarray:
-    n2 = np.einsum("...i,...i->...", q, q)
+    n2 = _sum_of_squares(q)
     n = np.sqrt(n2)
-    unsafe = ~((n2 >= _SAFE_MIN) & (n2 <= _SAFE_MAX)) & np.any(q != 0, axis=-1)
+    unsafe = ~((n2 >= _SAFE_MIN) & (n2 <= _SAFE_MAX))
     if unsafe.any():
+        unsafe &= np.any(q != 0, axis=-1)
         big = q[unsafe]
         scale = np.max(np.abs(big), axis=-1)
-        scaled = big / scale[:, None]
-        n[unsafe] = scale * np.sqrt(np.einsum("...i,...i->...", scaled, scaled))
+        n[unsafe] = scale * np.sqrt(_sum_of_squares(big / scale[:, None]))
     return n
 
 
 def _norm(q: np.ndarray) -> np.ndarray:
-    """Norm of a validated (..., 4) or (..., 3) array, without overflow or underflow."""
-    flat = q.reshape(-1, q.shape[-1])
-    return _norm_kernel(flat).reshape(q.shape[:-1])
+    """Norm of a validated (..., k) array, without overflow or underflow."""
+    return blockwise(_norm_kernel, [q], [q.shape[-1:]], (), q.shape[:-1])
+
+
+def _scaled_rows(q: np.ndarray, start: int, lead, name: str):
+    """A block (b, 4) of quaternions and their squared norms, for scale-invariant formulas.
+
+    Rows whose squared norm would underflow or overflow are divided by their
+    largest component first (a rotation does not change). Returns ``(q, n2)``;
+    raises the scipy-style error for a zero quaternion, with its index in the
+    whole array (the block starts at flat index `start` of leading shape `lead`).
+    """
+    n2 = _sum_of_squares(q)
+    if len(n2) == 0 or (n2.min() >= _SAFE_MIN and n2.max() <= _SAFE_MAX):
+        return q, n2
+    unsafe = ~((n2 >= _SAFE_MIN) & (n2 <= _SAFE_MAX))
+    if unsafe.any():
+        scale = np.max(np.abs(q), axis=-1)
+        zero = np.flatnonzero(scale == 0)
+        if zero.size:
+            where = flat_index(start, int(zero[0]), lead)
+            at = f" at index {where}" if where else ""
+            raise ValueError(f"Expected `{name}` to be a nonzero quaternion, got a zero quaternion{at}.")
+        q = np.where(unsafe[:, None], q / scale[:, None], q)
+        n2 = _sum_of_squares(q)
+    return q, n2
+
+
+def _unit_rows(q: np.ndarray, start: int, lead, name: str) -> np.ndarray:
+    """A block (b, 4) of validated quaternions made unit; unit rows come back unchanged.
+
+    Raises the scipy-style error for a zero quaternion, with its index in the
+    whole array (the block starts at flat index `start` of leading shape `lead`).
+    """
+    n2 = _sum_of_squares(q)
+    if np.all(np.abs(n2 - 1.0) <= _UNIT_SLACK):
+        return q
+    if np.all((n2 >= _SAFE_MIN) & (n2 <= _SAFE_MAX)):
+        return q / np.sqrt(n2)[:, None]
+    n = _norm_kernel(q)
+    zero = np.flatnonzero(n == 0)
+    if zero.size:
+        where = flat_index(start, int(zero[0]), lead)
+        at = f" at index {where}" if where else ""
+        raise ValueError(f"Expected `{name}` to be a nonzero quaternion, got a zero quaternion{at}.")
+    return q / n[:, None]
 
 
 def norm(q) -> np.ndarray:
@@ -304,8 +362,8 @@ def log(q) -> np.ndarray:
 
     ``exp(log(q)) == q`` for every nonzero `q`. The angle is
     ``θ = atan2(‖v‖, s)`` in ``[0, π]``, accurate near the identity (no
-    ``arccos`` of a number near 1), and the vector part is ``v θ / ‖v‖``, whose
-    limit at ``v = 0``, ``s > 0`` is ``v / s`` (0 for real ``q``). For a
+    ``arccos`` of a number near 1), and the vector part is ``v θ / ‖v‖``
+    (0 for a positive real ``q``). For a
     negative real ``q`` the axis is undetermined; this function returns
     ``(ln|s|, π, 0, 0)`` (axis ``i``).
 
@@ -339,9 +397,8 @@ def log(q) -> np.ndarray:
     s, v = q[..., 0], q[..., 1:]
     r = _norm(v)
     theta = np.arctan2(r, s)
-    # theta / r, and its limit 1 / s on the positive real axis.
-    factor = np.divide(1.0, s, out=np.zeros_like(s), where=s > 0)
-    np.divide(theta, r, out=factor, where=r > 0)
+    # theta / r; where r == 0 the vector part v is 0 and so is the result's.
+    factor = np.divide(theta, r, out=np.zeros_like(r), where=r > 0)
     out = np.empty(q.shape)
     out[..., 0] = np.log(n)
     out[..., 1:] = factor[..., None] * v

@@ -34,7 +34,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._validation import as_float_array, as_quaternion, blockwise, broadcast_leading
-from .algebra import _sinc, exp, log, multiply
+from .algebra import exp, log, multiply
 from .rotation import _unit
 
 __all__ = ["lerp", "nlerp", "slerp", "piecewise_slerp", "spline", "ANTIPODAL_TOLERANCE"]
@@ -134,21 +134,24 @@ def nlerp(p, q, t, shortest=True) -> np.ndarray:
     return _normalize((1 - t) * p + t * q, "lerp(p, q, t)")
 
 
-def _slerp_kernel(p, q, t, shortest):
+def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2] + a[:, 3] * b[:, 3]
+
+
+def _slerp_kernel(p, q, t, shortest, out):
     if shortest:
-        q = np.where((np.einsum("ij,ij->i", p, q) < 0)[:, None], -q, q)
+        q = q * np.where(_dot(p, q) < 0, -1.0, 1.0)[:, None]
     d, s = p - q, p + q
-    # The angle between p and q in R^4, accurate also when it is tiny.
-    theta = 2.0 * np.arctan2(
-        np.sqrt(np.einsum("ij,ij->i", d, d)), np.sqrt(np.einsum("ij,ij->i", s, s))
-    )
-    # sin((1-t)θ)/sin θ and sin(tθ)/sin θ written with sinc(x) = sin(x)/x, which
-    # tends to 1 with x: the coefficients tend to 1 - t and t as θ -> 0.
+    # θ, the angle between p and q in R^4, accurate also when it is tiny.
+    theta = 2.0 * np.arctan2(np.sqrt(_dot(d, d)), np.sqrt(_dot(s, s)))
+    # sin((1 - t)θ) / sin θ and sin(tθ) / sin θ; their limits 1 - t and t at θ = 0.
+    # At t = 0 and t = 1 they are exactly 1 and 0 (or 0 and 1).
     u = 1.0 - t
-    sinc_theta = _sinc(theta)
-    c0 = u * _sinc(u * theta) / sinc_theta
-    c1 = t * _sinc(t * theta) / sinc_theta
-    return c0[:, None] * p + c1[:, None] * q
+    sin_theta = np.sin(theta)
+    moving = sin_theta != 0
+    c0 = np.divide(np.sin(u * theta), sin_theta, out=u.copy(), where=moving)
+    c1 = np.divide(np.sin(t * theta), sin_theta, out=t.copy(), where=moving)
+    np.add(c0[:, None] * p, c1[:, None] * q, out=out)
 
 
 def _slerp(p, q, t, shortest, lead):
@@ -164,7 +167,8 @@ def _slerp(p, q, t, shortest, lead):
                 f"circle through them is not unique), got p = -q{where}."
             )
     return blockwise(
-        lambda a, b, c: _slerp_kernel(a, b, c, shortest), [p, q, t], [(4,), (4,), ()], (4,), lead
+        lambda a, b, c, out: _slerp_kernel(a, b, c, shortest, out),
+        [p, q, t], [(4,), (4,), ()], (4,), lead, pass_out=True,
     )
 
 

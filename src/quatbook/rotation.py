@@ -34,7 +34,7 @@ from ._validation import (
     broadcast_leading,
     require_nonzero,
 )
-from .algebra import _norm, _normalize
+from .algebra import _norm, _normalize, _scaled_rows, _sum_of_squares, _unit_rows
 
 __all__ = [
     "from_axis_angle",
@@ -53,18 +53,13 @@ __all__ = [
 #: accepts as a rotation matrix; loose enough for float32 data.
 ROTATION_MATRIX_TOLERANCE = 1e-6
 
-# A quaternion whose norm is within this of 1 is used as given, so unit inputs
-# pass through bit for bit; others are divided by their norm.
-_UNIT_SLACK = 8 * np.finfo(np.float64).eps
-
-
 def _unit(q: np.ndarray, name: str = "q") -> np.ndarray:
-    """Validated quaternions made unit; exact unit inputs are returned unchanged."""
-    n = _norm(q)
-    require_nonzero(n, name)
-    if np.all(np.abs(n - 1.0) <= _UNIT_SLACK):
-        return q
-    return q / n[..., None]
+    """Validated quaternions made unit; unit inputs are returned unchanged, zeros raise."""
+    lead = q.shape[:-1]
+    return blockwise(
+        lambda start, block: _unit_rows(block, start, lead, name),
+        [q], [(4,)], (4,), lead, pass_start=True,
+    )
 
 
 def from_axis_angle(axis, angle) -> np.ndarray:
@@ -201,19 +196,26 @@ def as_axis_angle(q):
     return axis, angle
 
 
-def _matrix_kernel(q: np.ndarray) -> np.ndarray:
+def _matrix_kernel(start: int, q: np.ndarray, lead, out: np.ndarray) -> None:
+    q, n2 = _scaled_rows(q, start, lead, "q")
     w, x, y, z = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
-    m = np.empty((len(q), 3, 3))
-    m[:, 0, 0] = 1 - 2 * (y * y + z * z)
-    m[:, 0, 1] = 2 * (x * y - w * z)
-    m[:, 0, 2] = 2 * (x * z + w * y)
-    m[:, 1, 0] = 2 * (x * y + w * z)
-    m[:, 1, 1] = 1 - 2 * (x * x + z * z)
-    m[:, 1, 2] = 2 * (y * z - w * x)
-    m[:, 2, 0] = 2 * (x * z - w * y)
-    m[:, 2, 1] = 2 * (y * z + w * x)
-    m[:, 2, 2] = 1 - 2 * (x * x + y * y)
-    return m
+    # With 2 / ‖q‖² in place of 2 the formula is exact for non-unit q too.
+    q2 = q * (2.0 / n2)[:, None]
+    w2, x2, y2, z2 = q2[:, 0], q2[:, 1], q2[:, 2], q2[:, 3]
+    xx, yy, zz = x * x2, y * y2, z * z2
+    xy, xz, yz = x * y2, x * z2, y * z2
+    wx, wy, wz = w * x2, w * y2, w * z2
+    m = out
+    # Entries are written straight into the output (out=), row by row.
+    np.subtract(1, yy + zz, out=m[:, 0, 0])
+    np.subtract(xy, wz, out=m[:, 0, 1])
+    np.add(xz, wy, out=m[:, 0, 2])
+    np.add(xy, wz, out=m[:, 1, 0])
+    np.subtract(1, xx + zz, out=m[:, 1, 1])
+    np.subtract(yz, wx, out=m[:, 1, 2])
+    np.subtract(xz, wy, out=m[:, 2, 0])
+    np.add(yz, wx, out=m[:, 2, 1])
+    np.subtract(1, xx + yy, out=m[:, 2, 2])
 
 
 def as_matrix(q) -> np.ndarray:
@@ -225,7 +227,8 @@ def as_matrix(q) -> np.ndarray:
          [2(xy + wz),      1 - 2(x² + z²),  2(yz - wx)    ],
          [2(xz - wy),      2(yz + wx),      1 - 2(x² + y²)]]
 
-    A non-unit `q` is normalised first. ``as_matrix(q) == as_matrix(-q)`` and
+    With ``2/‖q‖²`` in place of 2 the same formula holds for non-unit `q`
+    (the matrix of ``q / ‖q‖``). ``as_matrix(q) == as_matrix(-q)`` and
     ``as_matrix(multiply(p, q)) == as_matrix(p) @ as_matrix(q)``.
 
     Parameters
@@ -254,26 +257,26 @@ def as_matrix(q) -> np.ndarray:
            [ 0., -1.,  0.],
            [ 0.,  0.,  1.]])
     """
-    q = _unit(as_quaternion(q))
-    return blockwise(_matrix_kernel, [q], [(4,)], (3, 3), q.shape[:-1])
+    q = as_quaternion(q)
+    lead = q.shape[:-1]
+    return blockwise(
+        lambda start, block, out: _matrix_kernel(start, block, lead, out),
+        [q], [(4,)], (3, 3), lead, pass_start=True, pass_out=True,
+    )
 
 
-def _rotate_kernel(q: np.ndarray, v: np.ndarray) -> np.ndarray:
-    w, u = q[:, :1], q[:, 1:]
-    # q v q̄ = v + 2w (u × v) + 2 u × (u × v), written with t = 2 u × v.
-    t = 2.0 * _cross(u, v)
-    return v + w * t + _cross(u, t)
-
-
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Cross product of (b, 3) blocks (faster than np.cross on small blocks)."""
-    a1, a2, a3 = a[:, 0], a[:, 1], a[:, 2]
-    b1, b2, b3 = b[:, 0], b[:, 1], b[:, 2]
-    out = np.empty((max(len(a), len(b)), 3))
-    out[:, 0] = a2 * b3 - a3 * b2
-    out[:, 1] = a3 * b1 - a1 * b3
-    out[:, 2] = a1 * b2 - a2 * b1
-    return out
+def _rotate_kernel(start: int, q: np.ndarray, v: np.ndarray, lead, out: np.ndarray) -> None:
+    """q v q̄ / ‖q‖² for q = (w, u): v + w t + u × t with t = (2 / ‖q‖²) u × v, by components."""
+    q, n2 = _scaled_rows(q, start, lead, "q")
+    s = 2.0 / n2
+    w, ux, uy, uz = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
+    vx, vy, vz = v[:, 0], v[:, 1], v[:, 2]
+    tx = s * (uy * vz - uz * vy)
+    ty = s * (uz * vx - ux * vz)
+    tz = s * (ux * vy - uy * vx)
+    np.add(vx + w * tx, uy * tz - uz * ty, out=out[:, 0])
+    np.add(vy + w * ty, uz * tx - ux * tz, out=out[:, 1])
+    np.add(vz + w * tz, ux * ty - uy * tx, out=out[:, 2])
 
 
 def rotate(q, v) -> np.ndarray:
@@ -311,48 +314,56 @@ def rotate(q, v) -> np.ndarray:
     array([[0., 1., 0.],
            [0., 0., 5.]])
     """
-    q = _unit(as_quaternion(q))
+    q = as_quaternion(q)
     v = as_vector(v, "v")
     lead = broadcast_leading([("q", q.shape[:-1]), ("v", v.shape[:-1])])
-    return blockwise(_rotate_kernel, [q, v], [(4,), (3,)], (3,), lead)
+    return blockwise(
+        lambda start, qb, vb, out: _rotate_kernel(start, qb, vb, lead, out),
+        [q, v], [(4,), (3,)], (3,), lead, pass_start=True, pass_out=True,
+    )
 
 
 def _from_matrix_kernel(m: np.ndarray) -> np.ndarray:
     m00, m01, m02 = m[:, 0, 0], m[:, 0, 1], m[:, 0, 2]
     m10, m11, m12 = m[:, 1, 0], m[:, 1, 1], m[:, 1, 2]
     m20, m21, m22 = m[:, 2, 0], m[:, 2, 1], m[:, 2, 2]
-    b = len(m)
-    out = np.empty((b, 6))
-    # How far m is from a rotation: max |m mᵀ - I| and det m.
-    r0, r1, r2 = m[:, 0, :], m[:, 1, :], m[:, 2, :]
-    gram = np.stack(
-        [
-            np.einsum("ij,ij->i", r0, r0) - 1,
-            np.einsum("ij,ij->i", r1, r1) - 1,
-            np.einsum("ij,ij->i", r2, r2) - 1,
-            np.einsum("ij,ij->i", r0, r1),
-            np.einsum("ij,ij->i", r0, r2),
-            np.einsum("ij,ij->i", r1, r2),
-        ],
-        axis=-1,
-    )
-    out[:, 4] = np.max(np.abs(gram), axis=-1)
+    out = np.empty((len(m), 6))
+    # How far m is from a rotation: the largest entry of |m mᵀ - I|, and det m.
+    gram = np.abs(m00 * m00 + m01 * m01 + m02 * m02 - 1)
+    for e in (
+        m10 * m10 + m11 * m11 + m12 * m12 - 1,
+        m20 * m20 + m21 * m21 + m22 * m22 - 1,
+        m00 * m10 + m01 * m11 + m02 * m12,
+        m00 * m20 + m01 * m21 + m02 * m22,
+        m10 * m20 + m11 * m21 + m12 * m22,
+    ):
+        np.maximum(gram, np.abs(e), out=gram)
+    out[:, 4] = gram
     out[:, 5] = (
         m00 * (m11 * m22 - m12 * m21)
         - m01 * (m10 * m22 - m12 * m20)
         + m02 * (m10 * m21 - m11 * m20)
     )
-    # Markley's method: the column of the symmetric matrix 4 q qᵀ with the
-    # largest diagonal entry, normalised. Exact for rotations by π.
+    # Markley's method: the column of the symmetric matrix 4 q qᵀ (written in
+    # the entries of m) with the largest diagonal entry, normalised. Well
+    # conditioned for every rotation, including those by π.
     trace = m00 + m11 + m22
-    choice = np.argmax(np.stack([trace, m00, m11, m22], axis=-1), axis=-1)
-    cols = np.empty((b, 4, 4))
-    cols[:, 0] = np.stack([1 + trace, m21 - m12, m02 - m20, m10 - m01], axis=-1)
-    cols[:, 1] = np.stack([m21 - m12, 1 + m00 - m11 - m22, m01 + m10, m02 + m20], axis=-1)
-    cols[:, 2] = np.stack([m02 - m20, m01 + m10, 1 - m00 + m11 - m22, m12 + m21], axis=-1)
-    cols[:, 3] = np.stack([m10 - m01, m02 + m20, m12 + m21, 1 - m00 - m11 + m22], axis=-1)
-    q = cols[np.arange(b), choice]
-    q /= np.sqrt(np.einsum("ij,ij->i", q, q))[:, None]
+    columns = (
+        (1 + trace, m21 - m12, m02 - m20, m10 - m01),
+        (m21 - m12, 1 + m00 - m11 - m22, m01 + m10, m02 + m20),
+        (m02 - m20, m01 + m10, 1 - m00 + m11 - m22, m12 + m21),
+        (m10 - m01, m02 + m20, m12 + m21, 1 - m00 - m11 + m22),
+    )
+    choice = np.zeros(len(m), dtype=np.intp)
+    best = trace
+    for k, diagonal in enumerate((m00, m11, m22), start=1):
+        better = diagonal > best
+        choice[better] = k
+        best = np.where(better, diagonal, best)
+    q = np.empty((len(m), 4))
+    for c in range(4):
+        q[:, c] = np.choose(choice, [col[c] for col in columns])
+    q /= np.sqrt(_sum_of_squares(q))[:, None]
     out[:, :4] = _canonical_sign(q)[:, None] * q + 0.0
     return out
 
