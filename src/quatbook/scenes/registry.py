@@ -93,3 +93,37 @@ _register(Scene(
     chapter="double_cover",
     legend=hopf.LEGEND,
 ))
+
+from . import interpolation  # noqa: E402
+
+_register(Scene(
+    name="slerp-vs-nlerp",
+    builder=interpolation.build_slerp_vs_nlerp,
+    alt=("Left: the unit sphere with the path of an aeroplane's nose between two poses 160 degrees "
+         "apart; blue SLERP markers at equal steps of t are evenly spaced along the path, orange "
+         "NLERP markers just outside it bunch towards the ends and spread out in the middle. "
+         "Right: the same interpolation in the plane of q0 and q1 in S3: evenly spaced blue SLERP "
+         "points on the arc, and orange NLERP points, the radial projections of equally spaced "
+         "points on the grey LERP chord."),
+    chapter="interpolation",
+    legend=interpolation.LEGEND_SLERP_NLERP,
+))
+_register(Scene(
+    name="short-long-arc",
+    builder=interpolation.build_short_long_arc,
+    alt=("Left: on the unit sphere, the nose of an aeroplane goes from the start pose to the end "
+         "pose along a short blue path (SLERP from q0 to q1) or a long vermillion path (SLERP "
+         "from q0 to minus q1, the same end pose). Right: in the plane of q0 and q1 in S3 the "
+         "short arc joins q0 to q1, the long arc joins q0 to the antipodal point minus q1."),
+    chapter="interpolation",
+    legend=interpolation.LEGEND_SHORT_LONG,
+))
+_register(Scene(
+    name="sequence-interpolation",
+    builder=interpolation.build_sequence_interpolation,
+    alt=("Five key poses of an aeroplane around a unit sphere and the path of its nose through "
+         "them: the orange piecewise SLERP path is made of great-circle arcs with visible corners "
+         "at the keys, the blue C1 spline passes through the same keys smoothly."),
+    chapter="interpolation",
+    legend=interpolation.LEGEND_SEQUENCE,
+))
