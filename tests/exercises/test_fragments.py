@@ -109,6 +109,26 @@ WRONG = {
         ("def fiber(p, t):\n    a, b, c = p\n    q0 = np.array([1 + a, 0, -c, b]) / np.sqrt(2 * (1 + a))\n"
          "    return qb.multiply(q0, [np.cos(t), np.sin(t), 0, 0])\nanswer = fiber", "raises"),
     ],
+    "ex-interpolation-midpoint": [
+        ("answer = [1 / 2, 0, 0, np.sqrt(3) / 2]", "long-arc"),
+        ("answer = [3 / 4, 0, 0, -np.sqrt(3) / 4]", "lerp"),
+        ("answer = [np.nan, 0, 0, 1]", "malformed"),
+    ],
+    "ex-interpolation-coefficients": [
+        ("answer = (1 - t, t)", "lerp"),
+        ("answer = (sp.sin(t * theta) / sp.sin(theta), sp.sin((1 - t) * theta) / sp.sin(theta))", "swapped"),
+        ("answer = sp.sin(t * theta)", "malformed"),
+    ],
+    "ex-interpolation-slerp-function": [
+        ("answer = lambda p, q, t: (1 - t) * p + t * q", "lerp"),
+        ("def slerp(p, q, t):\n    theta = np.arccos(np.clip(p @ q, -1, 1))\n"
+         "    return (np.sin((1 - t) * theta) * p + np.sin(t * theta) * q) / np.sin(theta)\nanswer = slerp",
+         "long-arc"),
+        ("def slerp(p, q, t):\n    if p @ q < 0:\n        q = -q\n    theta = np.arccos(p @ q)\n"
+         "    return (np.sin((1 - t) * theta) * p + np.sin(t * theta) * q) / np.sin(theta)\nanswer = slerp",
+         "near-zero-angle"),
+        ("answer = lambda p, q: p", "raises"),
+    ],
 }
 
 EXPECTED_TEXT = {

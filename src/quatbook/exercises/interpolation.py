@@ -1,0 +1,259 @@
+"""Exercises for the chapter on interpolating rotations: LERP, SLERP and the short arc.
+
+Quaternions are scalar-first ``(w, x, y, z)``. SLERP is the lecture's formula
+(3), ``q_t = sin((1 - t)θ)/sin θ · q0 + sin(tθ)/sin θ · q1`` with θ the angle
+between q0 and q1 in R^4, after replacing q1 by -q1 when ``q0 · q1 < 0``
+(the short arc); :func:`quatbook.slerp` is the reference.
+
+Exercises
+---------
+ex-interpolation-midpoint
+    :func:`check_midpoint`: the SLERP midpoint of 1 and (-1/2, 0, 0, √3/2), by hand.
+ex-interpolation-coefficients
+    :func:`check_coefficients`: the coefficients of SLERP, derived and checked symbolically.
+ex-interpolation-slerp-function
+    :func:`check_slerp_function`: a program for SLERP, checked against the ledger's properties.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+import quatbook as qb
+
+from ._feedback import Feedback, Malformed, StudentError, as_function, as_quaternion, as_returned, as_sympy
+from ._feedback import call_student, checker
+from ._quaternion import close_up_to_sign, diagnose_quaternion
+
+__all__ = ["check_midpoint", "check_coefficients", "check_slerp_function", "Q0", "Q1"]
+
+Q0 = np.array([1.0, 0.0, 0.0, 0.0])
+Q1 = np.array([-0.5, 0.0, 0.0, np.sqrt(3) / 2])
+HAND_TOL = 1e-3
+PROGRAM_TOL = 1e-9
+TIMES = np.linspace(0.0, 1.0, 11)
+_RNG_SEED = 1843_10_16
+
+
+@checker("ex-interpolation-midpoint")
+def check_midpoint(answer):
+    """Check the SLERP midpoint (t = 1/2) of q0 = 1 and q1 = (-1/2, 0, 0, √3/2), short arc.
+
+    Both ``q`` and ``-q`` are accepted (the same rotation).
+
+    Parameters
+    ----------
+    answer : array_like, shape (4,)
+
+    Returns
+    -------
+    Feedback
+
+    Examples
+    --------
+    >>> check_midpoint([np.sqrt(3) / 2, 0, 0, -1 / 2]).correct
+    True
+    >>> check_midpoint([1 / 2, 0, 0, np.sqrt(3) / 2]).mistake
+    'long-arc'
+    """
+    exercise = "ex-interpolation-midpoint"
+    q = as_quaternion(answer)
+    expected = qb.slerp(Q0, Q1, 0.5)
+    for lerped in (qb.lerp(Q0, Q1, 0.5), qb.lerp(Q0, -Q1, 0.5)):
+        if close_up_to_sign(q, lerped, HAND_TOL):
+            return Feedback.wrong(exercise, "This is the LERP midpoint (q0 + q1)/2, not normalized.", mistake="lerp")
+    return diagnose_quaternion(
+        exercise, q, expected, [("long-arc", qb.slerp(Q0, Q1, 0.5, shortest=False))], HAND_TOL
+    )
+
+
+def _numeric_zero(expressions, symbols, rng):
+    import sympy as sp
+
+    functions = [sp.lambdify(symbols, e, modules="numpy") for e in expressions]
+    for _ in range(25):
+        point = (rng.uniform(0, 1), rng.uniform(0.1, 3.0))
+        for f in functions:
+            with np.errstate(all="ignore"):
+                value = complex(f(*point))
+            if not np.isfinite(value) or abs(value) > 1e-9:
+                return False
+    return True
+
+
+@checker("ex-interpolation-coefficients")
+def check_coefficients(answer):
+    """Check coefficients (a, b) with q_t = a q0 + b q1 the point at angle tθ from q0 on the arc.
+
+    With q0 = (1, 0) and q1 = (cos θ, sin θ) in the plane of the arc, the
+    answer is right if ``a + b cos θ = cos tθ`` and ``b sin θ = sin tθ``
+    identically: q_t is a unit vector at angle tθ from q0 (uniform speed).
+
+    Parameters
+    ----------
+    answer : tuple (a, b)
+        Two sympy expressions in the symbols named ``t`` and ``theta``.
+
+    Returns
+    -------
+    Feedback
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> t, theta = sp.symbols("t theta")
+    >>> check_coefficients((sp.sin((1 - t) * theta) / sp.sin(theta), sp.sin(t * theta) / sp.sin(theta))).correct
+    True
+    >>> check_coefficients((1 - t, t)).mistake
+    'lerp'
+    """
+    import sympy as sp
+
+    exercise = "ex-interpolation-coefficients"
+    if not isinstance(answer, (tuple, list)) or len(answer) != 2:
+        raise Malformed("Expected a pair (a, b) of sympy expressions in t and theta.")
+    t, theta = sp.symbols("t theta", real=True)
+    names = {"t": t, "theta": theta}
+    pair = []
+    for part in answer:
+        expr = as_sympy(part)
+        if isinstance(expr, sp.MatrixBase):
+            raise Malformed("Expected two expressions a and b, not matrices.")
+        unknown = sorted(str(v) for v in expr.free_symbols if str(v) not in names)
+        if unknown:
+            raise Malformed(f"Use only the symbols t and theta; yours contains {', '.join(unknown)}.")
+        pair.append(expr.subs({v: names[str(v)] for v in expr.free_symbols}))
+    a, b = pair
+
+    def conditions(a, b):
+        return [a + b * sp.cos(theta) - sp.cos(t * theta), b * sp.sin(theta) - sp.sin(t * theta)]
+
+    def holds(a, b):
+        equations = conditions(a, b)
+        if all(sp.simplify(sp.expand_trig(e)) == 0 for e in equations):
+            return "symbolically"
+        if _numeric_zero(equations, (t, theta), np.random.default_rng(_RNG_SEED)):
+            return "numerically at 25 random (t, θ), sympy could not simplify it to 0"
+        return None
+
+    how = holds(a, b)
+    if how:
+        return Feedback.correct_answer(
+            exercise,
+            f"q_t = a q0 + b q1 is the unit vector at angle tθ from q0, for all t and θ (checked {how}): "
+            "SLERP runs along the arc at constant speed.",
+        )
+    if sp.simplify(a - (1 - t)) == 0 and sp.simplify(b - t) == 0:
+        return Feedback.wrong(exercise, "These are LERP's coefficients.", mistake="lerp")
+    if holds(b, a):
+        return Feedback.wrong(exercise, "The coefficients of q0 and q1 are swapped.", mistake="swapped")
+    return Feedback.wrong(
+        exercise,
+        "With these coefficients q_t is not at angle tθ from q0 on the unit circle.",
+        "Write q_t = (cos tθ, sin tθ) in the basis q0 = (1, 0), q1 = (cos θ, sin θ) and solve for a and b.",
+    )
+
+
+def _test_pairs():
+    rng = np.random.default_rng(_RNG_SEED)
+    keys = rng.normal(size=(12, 4))
+    keys /= np.linalg.norm(keys, axis=1, keepdims=True)
+    pairs = [(keys[k], keys[k + 1]) for k in range(0, 12, 2)]
+    p = qb.from_axis_angle([0, 0, 1], 0.4)
+    pairs.append((p, -qb.from_axis_angle([0, 0, 1], 2.0)))  # p · q < 0: the short arc needs -q
+    close = [(p, qb.multiply(p, qb.from_axis_angle([1, 0, 0], 1e-9))), (p, p.copy())]
+    return pairs, close
+
+
+def _classify(p, q, got):
+    """Name the interpolation `got` (values at TIMES) follows, if it is a known slip."""
+    candidates = [
+        ("swapped", qb.slerp(q, p, TIMES)),
+        ("long-arc", qb.slerp(p, q, TIMES, shortest=False)),
+        ("nlerp", qb.nlerp(p, q, TIMES)),
+        ("nlerp", qb.nlerp(p, q, TIMES, shortest=False)),
+        ("lerp", qb.lerp(p, q, TIMES)),
+        ("lerp", qb.lerp(p, np.sign(p @ q) * q, TIMES)),
+    ]
+    for code, values in candidates:
+        if np.allclose(got, values, atol=1e-6):
+            return code
+    return None
+
+
+@checker("ex-interpolation-slerp-function")
+def check_slerp_function(answer):
+    """Check a function ``slerp(p, q, t)`` against the properties of SLERP.
+
+    On seeded random pairs of unit quaternions (one with ``p · q < 0``) and
+    ``t = 0, 0.1, ..., 1`` the values must have unit norm, start at p and end
+    at q (or -q on the short arc), keep the angle from p equal to ``t θ``
+    (uniform speed) with ``θ ≤ π/2`` (short arc), and so agree with
+    :func:`quatbook.slerp`. Then it must also work for (nearly) equal p and q.
+
+    Parameters
+    ----------
+    answer : callable
+        ``slerp(p, q, t)`` with p, q numpy arrays of shape (4,) and t a float.
+
+    Returns
+    -------
+    Feedback
+
+    Examples
+    --------
+    >>> check_slerp_function(qb.slerp).correct
+    True
+    >>> check_slerp_function(qb.nlerp).mistake
+    'nlerp'
+    """
+    exercise = "ex-interpolation-slerp-function"
+    function = as_function(answer, what="a function slerp(p, q, t)")
+    pairs, close = _test_pairs()
+
+    def values(p, q):
+        out = []
+        for t in TIMES:
+            context = f"For p = {p.round(4).tolist()}, q = {q.round(4).tolist()}, t = {t:.1f}"
+            out.append(as_returned(call_student(function, p.copy(), q.copy(), float(t)), (4,),
+                                   "a quaternion (w, x, y, z)", context))
+        return np.array(out)
+
+    for p, q in pairs:
+        got = values(p, q)
+        expected = qb.slerp(p, q, TIMES)
+        if np.allclose(got, expected, atol=PROGRAM_TOL):
+            continue
+        shown = f"p = {p.round(4).tolist()}, q = {q.round(4).tolist()}"
+        code = _classify(p, q, got)
+        if code:
+            return Feedback.wrong(exercise, f"For {shown} your function follows another curve.", mistake=code)
+        norms = np.linalg.norm(got, axis=1)
+        if not np.allclose(norms, 1, atol=1e-6):
+            return Feedback.wrong(exercise, f"For {shown} the norms of your values range over "
+                                            f"[{norms.min():.4g}, {norms.max():.4g}].", mistake="non-unit")
+        if not np.allclose(got[0], p, atol=1e-6):
+            return Feedback.wrong(exercise, f"For {shown} your value at t = 0 is not p.",
+                                  "At t = 0 the interpolation must start at p.")
+        end = q if p @ q >= 0 else -q
+        if not np.allclose(got[-1], end, atol=1e-6):
+            return Feedback.wrong(exercise, f"For {shown} your value at t = 1 is not q (or -q on the short arc).",
+                                  "At t = 1 the interpolation must arrive at q (or at -q, if you flipped it).")
+        return Feedback.wrong(
+            exercise,
+            f"For {shown} your values have unit norm and the right ends, but the angle from p does "
+            "not grow as t θ.",
+            "Use the lecture's formula (3): sin((1 - t)θ)/sin θ · p + sin(tθ)/sin θ · q, with θ = arccos(p · q).",
+        )
+    for p, q in close:
+        try:
+            got = values(p, q)
+        except StudentError as error:
+            return Feedback.wrong(exercise, str(error), mistake="near-zero-angle")
+        if not np.allclose(got, qb.slerp(p, q, TIMES), atol=1e-6):
+            return Feedback.wrong(exercise, "For p = q (or nearly) your values leave p.", mistake="near-zero-angle")
+    return Feedback.correct_answer(
+        exercise,
+        f"On {len(pairs)} pairs and {TIMES.size} times each your function has unit norm, the right "
+        "ends, uniform angle and takes the short arc; it also handles p = q.",
+    )
