@@ -193,9 +193,12 @@ def _unit_rows(q: np.ndarray, start: int, lead, name: str) -> np.ndarray:
     whole array (the block starts at flat index `start` of leading shape `lead`).
     """
     n2 = _sum_of_squares(q)
-    if np.all(np.abs(n2 - 1.0) <= _UNIT_SLACK):
+    if len(n2) == 0:
         return q
-    if np.all((n2 >= _SAFE_MIN) & (n2 <= _SAFE_MAX)):
+    low, high = n2.min(), n2.max()
+    if low >= 1.0 - _UNIT_SLACK and high <= 1.0 + _UNIT_SLACK:
+        return q
+    if low >= _SAFE_MIN and high <= _SAFE_MAX:
         return q / np.sqrt(n2)[:, None]
     n = _norm_kernel(q)
     zero = np.flatnonzero(n == 0)

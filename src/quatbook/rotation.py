@@ -34,7 +34,7 @@ from ._validation import (
     broadcast_leading,
     require_nonzero,
 )
-from .algebra import _norm, _normalize, _scaled_rows, _sum_of_squares, _unit_rows
+from .algebra import _SAFE_MAX, _SAFE_MIN, _norm, _normalize, _scaled_rows, _sum_of_squares, _unit_rows
 
 __all__ = [
     "from_axis_angle",
@@ -197,25 +197,26 @@ def as_axis_angle(q):
 
 
 def _matrix_kernel(start: int, q: np.ndarray, lead, out: np.ndarray) -> None:
-    q, n2 = _scaled_rows(q, start, lead, "q")
     w, x, y, z = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
-    # With 2 / ‖q‖² in place of 2 the formula is exact for non-unit q too.
-    q2 = q * (2.0 / n2)[:, None]
-    w2, x2, y2, z2 = q2[:, 0], q2[:, 1], q2[:, 2], q2[:, 3]
-    xx, yy, zz = x * x2, y * y2, z * z2
-    xy, xz, yz = x * y2, x * z2, y * z2
-    wx, wy, wz = w * x2, w * y2, w * z2
-    m = out
-    # Entries are written straight into the output (out=), row by row.
-    np.subtract(1, yy + zz, out=m[:, 0, 0])
-    np.subtract(xy, wz, out=m[:, 0, 1])
-    np.add(xz, wy, out=m[:, 0, 2])
-    np.add(xy, wz, out=m[:, 1, 0])
-    np.subtract(1, xx + zz, out=m[:, 1, 1])
-    np.subtract(yz, wx, out=m[:, 1, 2])
-    np.subtract(xz, wy, out=m[:, 2, 0])
-    np.add(yz, wx, out=m[:, 2, 1])
-    np.subtract(1, xx + yy, out=m[:, 2, 2])
+    with np.errstate(over="ignore", under="ignore"):
+        ww, xx, yy, zz = w * w, x * x, y * y, z * z
+    n2 = (ww + xx) + (yy + zz)
+    if len(n2) and not (n2.min() >= _SAFE_MIN and n2.max() <= _SAFE_MAX):
+        q, _ = _scaled_rows(q, start, lead, "q")  # rescaled rows (or the zero-quaternion error)
+        return _matrix_kernel(start, q, lead, out)
+    # The entries are quadratic forms in q divided by ‖q‖², so they are right for
+    # non-unit q as well; written straight into the output.
+    h = 1.0 / n2
+    d = h + h
+    np.multiply((ww + xx) - (yy + zz), h, out=out[:, 0, 0])
+    np.multiply(x * y - w * z, d, out=out[:, 0, 1])
+    np.multiply(x * z + w * y, d, out=out[:, 0, 2])
+    np.multiply(x * y + w * z, d, out=out[:, 1, 0])
+    np.multiply((ww - xx) + (yy - zz), h, out=out[:, 1, 1])
+    np.multiply(y * z - w * x, d, out=out[:, 1, 2])
+    np.multiply(x * z - w * y, d, out=out[:, 2, 0])
+    np.multiply(y * z + w * x, d, out=out[:, 2, 1])
+    np.multiply((ww - xx) - (yy - zz), h, out=out[:, 2, 2])
 
 
 def as_matrix(q) -> np.ndarray:
@@ -223,12 +224,12 @@ def as_matrix(q) -> np.ndarray:
 
     For a unit ``q = (w, x, y, z)``::
 
-        [[1 - 2(y² + z²),  2(xy - wz),      2(xz + wy)    ],
-         [2(xy + wz),      1 - 2(x² + z²),  2(yz - wx)    ],
-         [2(xz - wy),      2(yz + wx),      1 - 2(x² + y²)]]
+        [[w² + x² - y² - z²,  2(xy - wz),         2(xz + wy)       ],
+         [2(xy + wz),         w² - x² + y² - z²,  2(yz - wx)       ],
+         [2(xz - wy),         2(yz + wx),         w² - x² - y² + z²]]
 
-    With ``2/‖q‖²`` in place of 2 the same formula holds for non-unit `q`
-    (the matrix of ``q / ‖q‖``). ``as_matrix(q) == as_matrix(-q)`` and
+    Every entry divided by ``‖q‖²`` gives the matrix of a non-unit `q` (the
+    rotation of ``q / ‖q‖``). ``as_matrix(q) == as_matrix(-q)`` and
     ``as_matrix(multiply(p, q)) == as_matrix(p) @ as_matrix(q)``.
 
     Parameters
