@@ -51,11 +51,11 @@ def main(argv=None) -> int:
     start = time.perf_counter()
     rows = []
     if not args.json:
-        print(f"{'label':32} {'chapter':14} {'method':44} {'steps':>5} {'seconds':>8}  status")
+        print(f"{'label':32} {'chapter':14} {'method':56} {'steps':>5} {'seconds':>8}  status")
     for row in _rows(labels):
         rows.append(row)
         if not args.json:
-            print(f"{row['label']:32} {row['chapter']:14} {row['method'][:44]:44} "
+            print(f"{row['label']:32} {row['chapter']:14} {row['method'][:56]:56} "
                   f"{row['steps']:5d} {row['seconds']:8.2f}  {row['status']}", flush=True)
             if row["failed_step"]:
                 print(f"    step {row['failed_step']} residual: {row['residual'][:300]}")
