@@ -127,3 +127,17 @@ _register(Scene(
     chapter="interpolation",
     legend=interpolation.LEGEND_SEQUENCE,
 ))
+
+from . import animation  # noqa: E402
+
+_register(Scene(
+    name="animation-slerp-vs-euler",
+    builder=animation.build_animation,
+    alt=("Animation, two panels side by side: an aeroplane moves from the same start pose to the "
+         "same faded target pose; on the left by SLERP, one steady turn whose nose trail is a "
+         "single smooth arc; on the right by interpolating the lecture's Euler angles linearly, "
+         "a detour whose nose trail wanders before reaching the target."),
+    chapter="interpolation",
+    legend=animation.LEGEND,
+    kind="animation",
+))
