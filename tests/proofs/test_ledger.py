@@ -171,7 +171,7 @@ def test_rendering_uses_only_mathjax_ams_commands():
 def test_errata_are_the_failed_lecture_formulas():
     entries = proofs.errata()
     assert [e["label"] for e in entries] == [
-        "def-quaternion", "thm-real-matrix-form", "thm-conjugation-rotation",
+        "def-quaternion", "def-special-quaternions", "thm-real-matrix-form", "thm-conjugation-rotation",
         "prop-nonunit-rotation"]
     for e in entries:
         assert set(e) == {"label", "where", "printed", "check", "residual", "corrected"}

@@ -5,7 +5,7 @@ from __future__ import annotations
 import sympy as sp
 
 from quatbook.proofs import lecture as L
-from quatbook.proofs._core import Step, StepResult, Twin, _BUILDERS, check_step, run
+from quatbook.proofs._core import _BUILDERS, Step, StepResult, run
 
 
 def _notation_check():
@@ -17,6 +17,18 @@ def _notation_check():
         Step(sp.Symbol("s"), sp.Symbol("a"), "expand", "the declared scalar names the pair's first entry"),
         ok,
         0 if ok else f"s is not among the printed symbols {sorted(map(str, pair))}",
+    )
+
+
+def _unit_element_check():
+    """Line 65: the vector part of 1 is printed as a triple of (bold) zero vectors."""
+    printed = sp.Matrix.vstack(*L.UNIT_ELEMENT_PRINTED_VECTOR_PART)
+    ok = printed.shape == (3, 1)
+    return StepResult(
+        Step(printed, sp.zeros(3, 1), "expand", "the vector part of 1 is a vector of R^3"),
+        ok,
+        0 if ok else f"the printed vector part has {len(L.UNIT_ELEMENT_PRINTED_VECTOR_PART)} "
+                     f"entries that are vectors of R^3: shape {printed.shape}, not (3, 1)",
     )
 
 
@@ -50,6 +62,16 @@ def errata():
             "residual": note.residual_latex(),
             "corrected": r"q = s + x\mathbf i + y\mathbf j + z\mathbf k = (s, \mathbf v),"
                          r"\ s\in\mathbb R,\ \mathbf v = (x, y, z)",
+        })
+    unit = _unit_element_check()
+    if not unit.ok:
+        entries.append({
+            "label": "def-special-quaternions",
+            "where": "slide 'Kvaterniony - definice' (line 65), the unit element (typography)",
+            "printed": r"\mathbf 1 = (1, (\mathbf 0, \mathbf 0, \mathbf 0))",
+            "check": "the vector part of 1 is one vector of R^3 (three numbers)",
+            "residual": unit.residual_latex(),
+            "corrected": r"\mathbf 1 = (1, \mathbf 0) = (1, (0, 0, 0))",
         })
     for label, (_, _) in _BUILDERS.items():
         result = run(label)

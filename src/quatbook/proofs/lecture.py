@@ -40,6 +40,11 @@ DEFINITION_PAIR_SYMBOLS = sp.symbols("a b c d", real=True)
 DEFINITION_DECLARED_SCALAR = sp.Symbol("s", real=True)
 
 
+# Line 65: the unit element printed as 1 = (1, (0, 0, 0)) with BOLD zeros, i.e. a triple of
+# zero vectors of R^3 in the place of the vector part.
+UNIT_ELEMENT_PRINTED_VECTOR_PART = [sp.zeros(3, 1), sp.zeros(3, 1), sp.zeros(3, 1)]
+
+
 # Slide "Kvaterniony - definice", line 46: addition.
 def addition(q1, q2):
     return sp.Matrix(q1) + sp.Matrix(q2)
