@@ -188,6 +188,9 @@ def test_fragment_solutions_pass_and_wrong_answers_get_their_hints(fragment):
                 client.execute_cell(cell, index)
         for label, (_, check) in exercises.items():
             assert EXPECTED_TEXT["unanswered"] in _text(notebook.cells[check]), label
+        stderr = [output for cell in notebook.cells for output in cell.get("outputs", [])
+                  if output.get("name") == "stderr"]
+        assert stderr == []  # the book's build treats anything on stderr as an error
         for label, (starter, check) in exercises.items():
             for source, code in listed[label]:
                 wrong = nbformat.v4.new_code_cell(source)
@@ -197,3 +200,43 @@ def test_fragment_solutions_pass_and_wrong_answers_get_their_hints(fragment):
                 text = _text(checker_cell)
                 assert _expected(code) in text, (label, code, text)
                 assert "Correct" not in text, (label, text)
+
+
+HEADER = """---
+jupytext:
+  text_representation:
+    format_name: myst
+kernelspec:
+  display_name: Python 3
+  language: python
+  name: python3
+---
+
+# Exercises: {topic}
+
+"""
+
+
+@pytest.mark.book
+def test_fragments_build_strictly_as_pages(tmp_path):
+    """Every fragment, as a page of a small book, builds with -W (directives, labels, execution)."""
+    import shutil
+    import subprocess
+    import sys
+
+    book = tmp_path / "book"
+    shutil.copytree(FRAGMENTS.parent.parent / "tests" / "fixtures" / "exercises_book", book)
+    (book / "chapter.md").unlink()
+    pages = []
+    for fragment in _fragments():
+        (book / fragment.name).write_text(HEADER.format(topic=fragment.stem) + fragment.read_text())
+        pages.append(f"  - file: {fragment.stem}")
+    (book / "_toc.yml").write_text("format: jb-book\nroot: index\nchapters:\n" + "\n".join(pages) + "\n")
+    result = subprocess.run(
+        [str(Path(sys.executable).with_name("jupyter-book")), "build", str(book), "--path-output",
+         str(tmp_path / "out"), "-W", "-n", "--keep-going"],
+        capture_output=True, text=True, timeout=1200,
+    )
+    assert result.returncode == 0, result.stdout[-4000:] + result.stderr[-4000:]
+    html = (tmp_path / "out" / "_build" / "html" / "rotation.html").read_text()
+    assert "ex-rotation-x-to-y" in html and "✔ Correct" in html
