@@ -6,7 +6,7 @@ import sympy as sp
 
 from quatbook.proofs import lecture as L
 from quatbook.proofs import symbolic as Q
-from quatbook.proofs._core import Claim, Step, Twin, Word, chain, claim
+from quatbook.proofs._core import Claim, Step, Twin, Word, claim
 
 p, q = Q.quaternion("p"), Q.quaternion("q")
 E = {"1": sp.Integer(1), "i": sp.Symbol(r"\mathbf{i}"), "j": sp.Symbol(r"\mathbf{j}"),
@@ -28,7 +28,8 @@ def table_matrix(values):
     return sp.Matrix(4, 4, [values(a, b) for a in Q.UNITS for b in Q.UNITS])
 
 
-def _derivation_steps(name, words, known):
+def _derivation_steps(words, known):
+    """One rewriting step per link of the chain ``words``, allowed to use ``known``."""
     return [
         Step(a, b, "rewriting", "", rules=tuple(known))
         for a, b in zip(words, words[1:])
@@ -41,13 +42,12 @@ def _multiplication_table():
     steps = []
     for name in Q.DERIVATION_ORDER:
         words = Q.TABLE_DERIVATIONS[name]
-        steps += _derivation_steps(name, words, known)
+        steps += _derivation_steps(words, known)
         known.append((Word(1, name), words[-1]))
     derived = table_matrix(lambda a, b: _word_value(Q.TABLE[a, b]))
     printed = table_matrix(lambda a, b: _printed_value(L.PRINTED_TABLE[a, b]))
     steps.append(Step(derived, printed, "expand", "the derived table is the printed one",
                       lhs_latex=r"\text{derived table}", rhs_latex=sp.latex(printed)))
-    # the product assembled from the table: ij and ji as 4-vectors
     wrong_known = list(Q.HAMILTON_RELATIONS) + [(Word(1, "ij"), Word(1, "k")),
                                                  (Word(1, "jk"), Word(1, "i"))]
     return Claim(
