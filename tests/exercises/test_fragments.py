@@ -37,6 +37,11 @@ WRONG = {
         ("answer = ([1, 1, 0], 180)", "degrees"),
         ("answer = None", "malformed"),
     ],
+    "ex-rotation-compose": [
+        ("answer = [1 / 2, 1 / 2, 1 / 2, 1 / 2]", "wrong-order"),
+        ("answer = [1 / 2, -1 / 2, -1 / 2, 1 / 2]", "inverse"),
+        ("answer = [1, 1, 1, -1]", "non-unit"),
+    ],
     "ex-rotation-x-to-y": [
         ("answer = lambda t: np.array([1, 0, 0, 1]) / np.sqrt(2)", "only-one"),
         ("t = sp.Symbol('t')\nanswer = sp.Matrix([sp.cos(t / 2), sp.sin(t / 2), sp.sin(t / 2), sp.cos(t / 2)]) / sp.sqrt(2)",

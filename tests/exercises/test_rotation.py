@@ -9,7 +9,7 @@ from quatbook.exercises import Feedback
 from quatbook.exercises import rotation as ex
 
 S3 = np.sqrt(3) / 2
-CHECKERS = [ex.check_quaternion_of_turn, ex.check_rotate_vector, ex.check_axis_angle, ex.check_x_to_y]
+CHECKERS = [ex.check_quaternion_of_turn, ex.check_rotate_vector, ex.check_axis_angle, ex.check_compose, ex.check_x_to_y]
 
 
 @pytest.mark.parametrize("answer", [
@@ -71,6 +71,30 @@ def test_axis_angle_mistakes_and_malformed():
     assert ex.check_axis_angle(np.pi).status == "malformed"
     assert ex.check_axis_angle(([1, 1], np.pi)).status == "malformed"
     assert ex.check_axis_angle(([1, 1, 0], "pi")).status == "malformed"
+
+
+@pytest.mark.parametrize("answer", [[0.5, 0.5, 0.5, -0.5], [-0.5, -0.5, -0.5, 0.5], (0.5, 0.5, 0.5, -0.5),
+                                    sp.Matrix([1, 1, 1, -1]) / 2])
+def test_compose_right(answer):
+    assert ex.check_compose(answer).correct
+
+
+def test_compose_is_the_product_applied_right_to_left():
+    q = np.array([0.5, 0.5, 0.5, -0.5])
+    v = np.array([0.3, -1.2, 2.0])
+    step = qb.rotate(qb.from_axis_angle([0, 1, 0], np.pi / 2), qb.rotate(qb.from_axis_angle([1, 0, 0], np.pi / 2), v))
+    np.testing.assert_allclose(qb.rotate(q, v), step, atol=1e-12)
+
+
+@pytest.mark.parametrize("answer, mistake", [
+    ([0.5, 0.5, 0.5, 0.5], "wrong-order"),
+    ([0.5, -0.5, -0.5, 0.5], "inverse"),
+    ([1, 1, 1, -1], "non-unit"),
+    ([0.5, 0.5, -0.5, 0.5], "scalar-last"),
+    ([0, 0, 0, 1], "half-angle"),
+])
+def test_compose_mistakes(answer, mistake):
+    assert ex.check_compose(answer).mistake == mistake
 
 
 T = sp.Symbol("t", real=True)

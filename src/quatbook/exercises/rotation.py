@@ -12,6 +12,8 @@ ex-rotation-rotate-vector
     :func:`check_rotate_vector`: rotate r = (1, 2, 3) by q = (1, 1, 1, 1)/2 by hand.
 ex-rotation-axis-angle
     :func:`check_axis_angle`: axis and angle of q = (0, 1, 1, 0)/√2.
+ex-rotation-compose
+    :func:`check_compose`: the quaternion of "a quarter turn about x, then a quarter turn about y".
 ex-rotation-x-to-y
     :func:`check_x_to_y`: all unit quaternions that rotate (1, 0, 0) to (0, 1, 0) (the lecture's exercise).
 """
@@ -26,7 +28,7 @@ from ._family import verify_family
 from ._feedback import Feedback, Malformed, as_array, as_quaternion, as_vector, checker
 from ._quaternion import axis_angle_variants, close_up_to_sign, diagnose_quaternion
 
-__all__ = ["check_quaternion_of_turn", "check_rotate_vector", "check_axis_angle", "check_x_to_y"]
+__all__ = ["check_quaternion_of_turn", "check_rotate_vector", "check_axis_angle", "check_compose", "check_x_to_y"]
 
 #: Tolerance for hand-computed answers (they may be typed with 4 digits).
 HAND_TOL = 1e-3
@@ -174,6 +176,37 @@ def check_axis_angle(answer):
         "This axis and angle name a different rotation.",
         "Write q = (cos α, n sin α) with a unit vector n: the axis is n, the angle 2α.",
     )
+
+
+@checker("ex-rotation-compose")
+def check_compose(answer):
+    """Check the unit quaternion of the quarter turn about x followed by the quarter turn about y.
+
+    Parameters
+    ----------
+    answer : array_like, shape (4,)
+        ``(w, x, y, z)``; ``q`` and ``-q`` are both right.
+
+    Returns
+    -------
+    Feedback
+
+    Examples
+    --------
+    >>> check_compose([0.5, 0.5, 0.5, -0.5]).correct
+    True
+    >>> check_compose([0.5, 0.5, 0.5, 0.5]).mistake
+    'wrong-order'
+    """
+    q_x = qb.from_axis_angle([1, 0, 0], np.pi / 2)
+    q_y = qb.from_axis_angle([0, 1, 0], np.pi / 2)
+    expected = qb.multiply(q_y, q_x)
+    variants = [
+        ("wrong-order", qb.multiply(q_x, q_y)),
+        ("inverse", qb.conjugate(expected)),
+        ("half-angle", qb.multiply(qb.from_axis_angle([0, 1, 0], np.pi), qb.from_axis_angle([1, 0, 0], np.pi))),
+    ]
+    return diagnose_quaternion("ex-rotation-compose", as_quaternion(answer), expected, variants, HAND_TOL)
 
 
 def _x_to_y_residual(matrix):
