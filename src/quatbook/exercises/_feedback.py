@@ -599,7 +599,7 @@ def as_sympy(answer, what="a sympy expression"):
     if isinstance(answer, (sympy.Basic, sympy.MatrixBase)):
         expr = answer
     elif isinstance(answer, numbers.Number):
-        expr = sympy.sympify(answer)
+        expr = sympy.sympify(answer, strict=True)
     elif isinstance(answer, (list, tuple, np.ndarray)):
         try:
             entries = np.array(answer, dtype=object)
