@@ -60,6 +60,7 @@ def test_student_edition_hidden_has_no_solution_anywhere(tmp_path):
     for marker in KEPT_MARKERS:
         assert marker in page, marker
     assert not re.search(r'class="[^"]*\bsolution\b', page)
+    assert "Not answered yet" in page  # the starter and checker cells stay in the student edition
 
 
 def test_strip_solutions_markdown_keeps_the_exercises():
