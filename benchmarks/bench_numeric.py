@@ -16,7 +16,9 @@ data in this one process. Printed:
   are made before timing, quatbook takes plain arrays and validates them inside
   the timing. quaternionic's numba functions are compiled by a warm-up call
   first. pyquaternion is pure Python: it is timed on ``--n-python`` elements
-  and the time scaled linearly to ``--n`` (marked ``*``).
+  and the time scaled linearly to ``--n`` (marked ``*``); numpy-quaternion's and
+  quaternionic's ``from_rotation_matrix`` loop in Python too and are timed on
+  ``n / 10`` elements and scaled (marked ``+``).
 * maximum errors against an mpmath reference at 40 digits on a subsample of
   ``--n-ref`` elements. Outputs that are quaternions standing for rotations are
   compared up to sign (``canonical``), axis-angle results as rotation vectors
@@ -153,6 +155,7 @@ def main(argv=None):
     parser.add_argument("--seed", type=int, default=20261214)
     args = parser.parse_args(argv)
     n, n_py = args.n, min(args.n_python, args.n)
+    n_slow = min(max(n // 10, n_py), n)
 
     rng = np.random.default_rng(args.seed)
     p = rng.normal(size=(n, 4))
@@ -222,8 +225,9 @@ def main(argv=None):
         "from_matrix": {
             "quatbook": lambda: qb.from_matrix(m),
             "scipy": lambda: Rotation.from_matrix(m),
-            "numpy-quaternion": lambda: npq.from_rotation_matrix(m),
-            "quaternionic": lambda: quaternionic.array.from_rotation_matrix(m),
+            # These two loop in Python over the matrices: timed on n_slow, scaled (marked +).
+            "numpy-quaternion": lambda: npq.from_rotation_matrix(m[:n_slow]),
+            "quaternionic": lambda: quaternionic.array.from_rotation_matrix(m[:n_slow]),
             "pyquaternion": lambda: [pyquaternion.Quaternion(matrix=a) for a in m[:n_py]],
         },
         "slerp": {
@@ -291,6 +295,13 @@ def main(argv=None):
             arr = principal_rotvec(arr)
         return float(np.max(np.abs(arr.reshape(len(ref_idx), -1) - ref)))
 
+    def scale(op, lib):
+        if lib == "pyquaternion":
+            return n / n_py
+        if op == "from_matrix" and lib in ("numpy-quaternion", "quaternionic"):
+            return n / n_slow
+        return 1.0
+
     libs = ["quatbook"] + LIBRARIES
     times, errors = {}, {}
     with warnings.catch_warnings():
@@ -303,7 +314,7 @@ def main(argv=None):
             # Round robin: the libraries take turns, so a busy spell hits all of them.
             for _ in range(args.repeat):
                 for lib in libs:
-                    elapsed = cpu_time(ops[op][lib]) * (n / n_py if lib == "pyquaternion" else 1)
+                    elapsed = cpu_time(ops[op][lib]) * scale(op, lib)
                     times[op, lib] = min(times.get((op, lib), np.inf), elapsed)
 
     print(f"quatbook numeric core benchmark: n = {n:,} elements per operation, best of {args.repeat}")
@@ -313,7 +324,10 @@ def main(argv=None):
         f"cpu count {os.cpu_count()}, OPENBLAS_CORETYPE={os.environ.get('OPENBLAS_CORETYPE', '(unset)')}"
     )
     print("load average at the end: " + " ".join(f"{x:.2f}" for x in os.getloadavg()) + " (CPU times, best of round-robin runs)")
-    print(f"* pyquaternion timed on {n_py:,} elements and scaled; errors on {len(ref_idx)} elements vs mpmath ({REF_DIGITS} digits)")
+    print(
+        f"* pyquaternion timed on {n_py:,} elements and scaled; + timed on {n_slow:,} and scaled; "
+        f"errors on {len(ref_idx)} elements vs mpmath ({REF_DIGITS} digits)"
+    )
     print()
     header = f"{'operation':<14}{'quatbook ms':>12}" + "".join(f"{'/' + lib:>19}" for lib in LIBRARIES)
     print("time ratio ours/theirs (< 1: quatbook faster)")
@@ -321,7 +335,7 @@ def main(argv=None):
     for op in OPERATIONS:
         row = f"{op:<14}{1e3 * times[op, 'quatbook']:>12.1f}"
         for lib in LIBRARIES:
-            mark = "*" if lib == "pyquaternion" else ""
+            mark = "*" if lib == "pyquaternion" else ("+" if scale(op, lib) != 1 else "")
             row += f"{times[op, 'quatbook'] / times[op, lib]:>18.3f}{mark or ' '}"
         print(row)
     print()

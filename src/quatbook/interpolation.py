@@ -34,7 +34,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._validation import as_float_array, as_quaternion, blockwise, broadcast_leading
-from .algebra import exp, log, multiply
+from .algebra import _unit_rows, exp, log, multiply
 from .rotation import _unit
 
 __all__ = ["lerp", "nlerp", "slerp", "piecewise_slerp", "spline", "ANTIPODAL_TOLERANCE"]
@@ -155,8 +155,14 @@ def _slerp_kernel(p, q, t, shortest, out):
 
 
 def _slerp(p, q, t, shortest, lead):
-    """Slerp of validated unit quaternions; `lead` is the broadcast leading shape."""
+    """Slerp of validated nonzero quaternions; `lead` is the broadcast leading shape.
+
+    The keys are made unit block by block inside the kernel (unit keys pass
+    through unchanged), except with ``shortest=False``, where the antipodal
+    check needs them unit first.
+    """
     if not shortest:
+        p, q = _unit(p, "p"), _unit(q, "q")
         gap = np.sqrt(np.einsum("...i,...i->...", p + q, p + q))
         near = gap < ANTIPODAL_TOLERANCE
         if near.any():
@@ -166,10 +172,12 @@ def _slerp(p, q, t, shortest, lead):
                 "Expected `p` and `q` not to be antipodal when shortest=False (the great "
                 f"circle through them is not unique), got p = -q{where}."
             )
-    return blockwise(
-        lambda a, b, c, out: _slerp_kernel(a, b, c, shortest, out),
-        [p, q, t], [(4,), (4,), ()], (4,), lead, pass_out=True,
-    )
+    def kernel(start, a, b, c, out):
+        a = _unit_rows(a, start, lead, "p")
+        b = _unit_rows(b, start, lead, "q")
+        _slerp_kernel(a, b, c, shortest, out)
+
+    return blockwise(kernel, [p, q, t], [(4,), (4,), ()], (4,), lead, pass_start=True, pass_out=True)
 
 
 def slerp(p, q, t, shortest=True) -> np.ndarray:
@@ -221,7 +229,7 @@ def slerp(p, q, t, shortest=True) -> np.ndarray:
     >>> slerp(p, [-1, 0, 0, 0], 0.5)  # -1 is the identity rotation: stay put
     array([1., 0., 0., 0.])
     """
-    p, q, t, lead = _pair(p, q, t, unit=True)
+    p, q, t, lead = _pair(p, q, t, unit=False)
     return _slerp(p, q, t, bool(shortest), lead)
 
 
