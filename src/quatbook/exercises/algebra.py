@@ -3,8 +3,8 @@
 Quaternions are scalar-first ``(w, x, y, z)`` = the lecture's ``(s, v)``;
 the product is Hamilton's, ``(s1, v1)(s2, v2) = (s1 s2 - v1·v2, s1 v2 + s2 v1 + v1 × v2)``.
 
-Exercises
----------
+The exercises, by id, with their checkers:
+
 ex-algebra-product
     :func:`check_product`: compute p q for p = 1 + 2i + 3j + 4k, q = 2 - i + k by hand.
 ex-algebra-inverse

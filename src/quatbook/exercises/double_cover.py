@@ -4,8 +4,8 @@ Quaternions are scalar-first ``(w, x, y, z)``; a unit quaternion q acts by
 ``v ↦ q v q̄``, and q, -q give the same rotation. The Hopf map is
 ``h(q) = q i q̄`` (:func:`quatbook.hopf`).
 
-Exercises
----------
+The exercises, by id, with their checkers:
+
 ex-double-cover-both-quaternions
     :func:`check_both_quaternions`: both unit quaternions of a given rotation matrix.
 ex-double-cover-matrix-of-q

@@ -6,8 +6,8 @@ convention; see :mod:`quatbook.euler`), available numerically as
 :func:`quatbook.proofs.lecture.euler_matrix`. Angles are in radians;
 quaternions, where they appear, are scalar-first ``(w, x, y, z)``.
 
-Exercises
----------
+The exercises, by id, with their checkers:
+
 ex-euler-matrix
     :func:`check_matrix`: compute R(π/2, π/2, 0) by hand.
 ex-euler-gimbal-lock

@@ -5,8 +5,8 @@ Quaternions are scalar-first ``(w, x, y, z)``. SLERP is the lecture's formula
 between q0 and q1 in R^4, after replacing q1 by -q1 when ``q0 · q1 < 0``
 (the short arc); :func:`quatbook.slerp` is the reference.
 
-Exercises
----------
+The exercises, by id, with their checkers:
+
 ex-interpolation-midpoint
     :func:`check_midpoint`: the SLERP midpoint of 1 and (-1/2, 0, 0, √3/2), by hand.
 ex-interpolation-coefficients

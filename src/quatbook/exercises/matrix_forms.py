@@ -5,8 +5,8 @@ lecture represents ``1, i, j, k`` by the complex matrices
 ``I, [[i, 0], [0, -i]], [[0, 1], [-1, 0]], [[0, i], [i, 0]]``, so that
 ``s + x i + y j + z k = [[g, h], [-h̄, ḡ]]`` with ``g = s + x i``, ``h = y + z i``.
 
-Exercises
----------
+The exercises, by id, with their checkers:
+
 ex-matrix-forms-complex-matrix
     :func:`check_complex_matrix`: the complex 2×2 matrix of 1 + 2i + 3j + 4k.
 ex-matrix-forms-determinant

@@ -4,8 +4,8 @@ Quaternions are scalar-first ``(w, x, y, z)``; the rotation of a unit
 quaternion q is the active map ``v ↦ q v q̄`` (counterclockwise by ``2α`` about
 ``n`` for ``q = (cos α, n sin α)``); angles are in radians.
 
-Exercises
----------
+The exercises, by id, with their checkers:
+
 ex-rotation-quaternion-of-turn
     :func:`check_quaternion_of_turn`: the quaternion of the turn by π/3 about the y axis.
 ex-rotation-rotate-vector
