@@ -115,3 +115,14 @@ def test_double_cover_checkers_never_raise_on_malformed(check, malformed):
 @pytest.mark.parametrize("check", CHECKERS, ids=lambda c: c.__name__)
 def test_double_cover_checkers_unanswered(check):
     assert check(...).status == "unanswered"
+
+
+def test_fiber_circle_is_the_whole_preimage():
+    """Every unit q lies on the circle the checker builds over hopf(q): the fibres are those circles."""
+    rng = np.random.default_rng(11)
+    for q in rng.normal(size=(50, 4)):
+        q /= np.linalg.norm(q)
+        u = qb.hopf_fiber(qb.hopf(q), 0.0)
+        w = qb.multiply(u, [0, 1, 0, 0])
+        assert abs(u @ w) < 1e-12
+        assert np.isclose((q @ u) ** 2 + (q @ w) ** 2, 1.0)

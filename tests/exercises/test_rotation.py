@@ -168,3 +168,17 @@ def test_rotation_checkers_never_raise_on_malformed(check, malformed):
 @pytest.mark.parametrize("check", CHECKERS, ids=lambda c: c.__name__)
 def test_rotation_checkers_unanswered(check):
     assert check(...).status == "unanswered"
+
+
+def test_x_to_y_solution_set_is_the_circle_the_checker_covers():
+    """The checker's circle (a, b, b, a), a² + b² = 1/2, is exactly the solution set of q i q̄ = j, ‖q‖ = 1."""
+    from quatbook.proofs.symbolic import qconj, qmul
+
+    w, x, y, z = sp.symbols("w x y z", real=True)
+    q = sp.Matrix([w, x, y, z])
+    image = qmul(qmul(q, sp.Matrix([0, 1, 0, 0])), qconj(q))
+    equations = list(image - sp.Matrix([0, 0, 1, 0])) + [w**2 + x**2 + y**2 + z**2 - 1]
+    basis = sp.groebner(equations, z, y, w, x, order="lex")
+    assert z - w in basis.exprs and y - x in basis.exprs
+    assert any(sp.expand(e - (2 * w**2 + 2 * x**2 - 1)) == 0 or sp.expand(e - (w**2 + x**2 - sp.S.Half)) == 0
+               for e in basis.exprs)
