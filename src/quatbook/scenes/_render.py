@@ -419,7 +419,7 @@ def scene_html(name, alt, url_prefix, *, legend=(), interactive=True, media="png
     parts = [
         _STYLE,
         f'<div class="quatbook-scene" data-scene="{html.escape(name)}">',
-        f'<img src="{src}" alt="{esc_alt}" width="{width}" height="{height}" loading="lazy">',
+        f'<img src="{src}" alt="{esc_alt}" width="{width}" height="{height}">',
     ]
     bar = []
     if interactive:

@@ -1,0 +1,94 @@
+"""The book's scenes in Chromium: the picture loads, the interactive view draws and turns.
+
+For every registered scene, on the built page of its chapter: the figure holds the static
+picture (loaded, with alt text); for a 3D scene, the "Rotate in 3D" button swaps in a titled
+iframe whose vtk.js canvas draws non-blank pixels, and a mouse drag over it changes the view.
+Nothing is requested from any host but 127.0.0.1. Uses the fixtures ``site_url`` and
+``browser_page`` of ``tests/browser/conftest.py``.
+"""
+
+from __future__ import annotations
+
+import io
+import time
+from urllib.parse import urljoin
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from quatbook.scenes import SCENES
+
+pytestmark = pytest.mark.browser
+
+#: A white canvas has a pixel standard deviation of 0; a drawn scene has tens.
+MIN_CANVAS_STD = 5.0
+#: Mean absolute pixel change that counts as "the view moved" (a turned scene changes far more).
+MIN_DRAG_CHANGE = 1.0
+DRAW_TIMEOUT_S = 30.0
+
+
+def _pixels(png_bytes):
+    return np.asarray(Image.open(io.BytesIO(png_bytes)).convert("RGB"), dtype=float)
+
+
+def _open_scene(page, site_url, name):
+    scene = SCENES[name]
+    rel = f"book/{scene.chapter}.html"
+    response = page.goto(urljoin(site_url, rel), wait_until="load")
+    assert response is not None and response.ok, f"{rel}: HTTP {response and response.status}"
+    figure = page.locator(f'.quatbook-scene[data-scene="{name}"]')
+    if figure.count() == 0:
+        pytest.fail(f"scene {name!r} is not shown in {rel} (its chapter must call "
+                    f"show_scene({name!r}))", pytrace=False)
+    figure.first.scroll_into_view_if_needed()
+    return figure.first
+
+
+def _wait_for_drawing(frame_element):
+    deadline = time.monotonic() + DRAW_TIMEOUT_S
+    while True:
+        shot = _pixels(frame_element.screenshot())
+        if shot.std() > MIN_CANVAS_STD or time.monotonic() > deadline:
+            return shot
+        time.sleep(0.5)
+
+
+@pytest.mark.parametrize("name", sorted(SCENES))
+def test_scene_picture_loads_with_alt_text(browser_page, site_url, name):
+    figure = _open_scene(browser_page, site_url, name)
+    img = figure.locator("img")
+    img.wait_for()
+    assert img.evaluate("i => i.complete && i.naturalWidth > 0"), f"{name}: picture did not load"
+    assert img.get_attribute("alt") == SCENES[name].alt
+    assert figure.locator("xpath=ancestor::figure").count() == 1, f"{name}: not inside a figure"
+    assert browser_page.recorder.external_requests == []
+
+
+@pytest.mark.parametrize("name", sorted(n for n, s in SCENES.items() if s.kind == "3d"))
+def test_scene_interactive_view_draws_and_turns_with_a_drag(browser_page, site_url, name):
+    page = browser_page
+    figure = _open_scene(page, site_url, name)
+    frame = figure.locator("iframe")
+    assert frame.get_attribute("title"), f"{name}: iframe without a title"
+    assert frame.is_hidden()
+    figure.locator("button").click()
+    frame.wait_for(state="visible")
+    page.wait_for_load_state("networkidle")
+    inner = frame.element_handle().content_frame()
+    inner.wait_for_selector("canvas", timeout=DRAW_TIMEOUT_S * 1000)
+    before = _wait_for_drawing(frame)
+    assert before.std() > MIN_CANVAS_STD, f"{name}: the 3D view stays blank"
+    box = frame.bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + 160, y + 50, steps=12)
+    page.mouse.up()
+    time.sleep(0.5)
+    after = _pixels(frame.screenshot())
+    assert np.abs(after - before).mean() > MIN_DRAG_CHANGE, f"{name}: a drag did not turn the view"
+    rec = page.recorder
+    assert rec.external_requests == [], f"{name}: asked other hosts {rec.external_requests}"
+    assert rec.page_errors == [], f"{name}: page errors {rec.page_errors}"
+    assert rec.failed_requests == [], f"{name}: failed requests {rec.failed_requests}"
