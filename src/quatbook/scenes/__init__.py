@@ -46,11 +46,28 @@ in ONE figure with the caption and the label), a mime bundle of
 The animation ``animation-slerp-vs-euler`` is a looping GIF (``<img alt>``)
 with a PNG still for print; it has no ``.vtksz``.
 
+Build requirements
+------------------
+* ``book/_static`` must exist when Sphinx starts (Sphinx drops an
+  ``html_static_path`` entry that does not exist, and then the scene files
+  are not copied into ``_build/html/_static/scenes``); it does, it holds
+  MathJax.
+* Off-screen rendering through EGL: importing this package sets
+  ``VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow`` unless it is set already.
+  No cell writes to stderr (the book builds with ``stderr_output: error``).
+* No network and no server: the ``.vtksz`` files are written by trame-vtk's
+  serializers called directly (see :func:`._render.export_vtksz`).
+* Time: all twelve scenes render in about 20 s in one process; in the book
+  (four chapter kernels, each importing pyvista) they add about 40 s to a
+  clean build. The slowest cell is the animation (about 10-17 s).
+
 The execution cache: a cached notebook does not re-run its cells, so the
 files must still be in ``book/_static/scenes/``. They stay there between
 builds; after deleting that directory, either run ``jupyter-book clean`` (so
 the notebooks execute again) or rewrite every scene's files with
-``python -m quatbook.scenes`` (run from the repository root).
+``python -m quatbook.scenes`` (run from the repository root). The figure's
+HTML is part of the cached output too: a change to this package's HTML
+reaches the pages only when the notebooks execute again (a clean build).
 
 Registry
 --------
@@ -260,6 +277,9 @@ def show_scene(name, *, output_dir=None, url_prefix=None) -> None:
 
     Examples
     --------
+    Rendering needs an OpenGL context and writes files, so it is not run as a
+    doctest (the tests in ``tests/scenes`` render every scene):
+
     >>> show_scene("rodrigues")  # doctest: +SKIP
     """
     from IPython.display import display

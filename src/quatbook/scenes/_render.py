@@ -101,6 +101,8 @@ def new_plotter(window_size=WINDOW_SIZE, *, lights="light_kit"):
 
     Examples
     --------
+    Skipped as doctests: they open an OpenGL context (``tests/scenes`` renders).
+
     >>> p = new_plotter()  # doctest: +SKIP
     >>> p.window_size  # doctest: +SKIP
     [960, 640]
