@@ -208,14 +208,15 @@ def _matrix_kernel(start: int, q: np.ndarray, lead, out: np.ndarray) -> None:
     # non-unit q as well; written straight into the output.
     h = 1.0 / n2
     d = h + h
+    xy, xz, yz, wx, wy, wz = x * y, x * z, y * z, w * x, w * y, w * z
     np.multiply((ww + xx) - (yy + zz), h, out=out[:, 0, 0])
-    np.multiply(x * y - w * z, d, out=out[:, 0, 1])
-    np.multiply(x * z + w * y, d, out=out[:, 0, 2])
-    np.multiply(x * y + w * z, d, out=out[:, 1, 0])
+    np.multiply(xy - wz, d, out=out[:, 0, 1])
+    np.multiply(xz + wy, d, out=out[:, 0, 2])
+    np.multiply(xy + wz, d, out=out[:, 1, 0])
     np.multiply((ww - xx) + (yy - zz), h, out=out[:, 1, 1])
-    np.multiply(y * z - w * x, d, out=out[:, 1, 2])
-    np.multiply(x * z - w * y, d, out=out[:, 2, 0])
-    np.multiply(y * z + w * x, d, out=out[:, 2, 1])
+    np.multiply(yz - wx, d, out=out[:, 1, 2])
+    np.multiply(xz - wy, d, out=out[:, 2, 0])
+    np.multiply(yz + wx, d, out=out[:, 2, 1])
     np.multiply((ww - xx) - (yy - zz), h, out=out[:, 2, 2])
 
 
