@@ -8,6 +8,9 @@ import quatbook as qb
 from quatbook.exercises import Feedback
 from quatbook.exercises import algebra as ex
 
+# A warning would reach the notebook's stderr, which fails the book's build.
+pytestmark = pytest.mark.filterwarnings("error")
+
 CHECKERS = [ex.check_product, ex.check_inverse, ex.check_multiply_function]
 S, X, Y, Z = sp.symbols("s x y z")
 N2 = S**2 + X**2 + Y**2 + Z**2

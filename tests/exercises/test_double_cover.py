@@ -8,6 +8,9 @@ import quatbook as qb
 from quatbook.exercises import Feedback
 from quatbook.exercises import double_cover as ex
 
+# A warning would reach the notebook's stderr, which fails the book's build.
+pytestmark = pytest.mark.filterwarnings("error")
+
 CHECKERS = [ex.check_both_quaternions, ex.check_matrix_of_q, ex.check_fiber]
 Q = np.array([1.0, 1.0, 0.0, 0.0]) / np.sqrt(2)
 S, X, Y, Z = sp.symbols("s x y z")

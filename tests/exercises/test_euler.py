@@ -7,6 +7,9 @@ import sympy as sp
 from quatbook.exercises import Feedback
 from quatbook.exercises import euler as ex
 
+# A warning would reach the notebook's stderr, which fails the book's build.
+pytestmark = pytest.mark.filterwarnings("error")
+
 CHECKERS = [ex.check_matrix, ex.check_gimbal_lock, ex.check_angles_from_matrix]
 RIGHT_MATRIX = [[0, 1, 0], [0, 0, 1], [1, 0, 0]]
 

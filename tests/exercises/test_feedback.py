@@ -21,6 +21,9 @@ from quatbook.exercises._feedback import (
 )
 from quatbook.exercises._feedback import RequirementError
 
+# A warning would reach the notebook's stderr, which fails the book's build.
+pytestmark = pytest.mark.filterwarnings("error")
+
 
 def test_feedback_correct_is_truthy_and_requires():
     fb = Feedback.correct_answer("ex-a", "Yes.")
@@ -142,3 +145,9 @@ def test_checker_turns_internal_exceptions_into_feedback():
 def test_mistake_hints_are_sentences():
     for code, text in MISTAKES.items():
         assert text[0].isupper() and text.rstrip().endswith("."), code
+
+
+def test_as_sympy_odd_nesting_is_malformed():
+    """Regression: sympy.Matrix([[], None]) raised ZeroDivisionError through the checker (found by hypothesis)."""
+    with pytest.raises(Malformed):
+        as_sympy(([], None))

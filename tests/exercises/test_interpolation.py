@@ -8,6 +8,9 @@ import quatbook as qb
 from quatbook.exercises import Feedback
 from quatbook.exercises import interpolation as ex
 
+# A warning would reach the notebook's stderr, which fails the book's build.
+pytestmark = pytest.mark.filterwarnings("error")
+
 CHECKERS = [ex.check_midpoint, ex.check_coefficients, ex.check_slerp_function]
 T, THETA = sp.symbols("t theta")
 RIGHT_MIDPOINT = [np.sqrt(3) / 2, 0, 0, -0.5]

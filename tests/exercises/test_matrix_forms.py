@@ -8,6 +8,9 @@ import quatbook as qb
 from quatbook.exercises import Feedback
 from quatbook.exercises import matrix_forms as ex
 
+# A warning would reach the notebook's stderr, which fails the book's build.
+pytestmark = pytest.mark.filterwarnings("error")
+
 CHECKERS = [ex.check_complex_matrix, ex.check_determinant, ex.check_left_matrix]
 RIGHT = [[1 + 2j, 3 + 4j], [-3 + 4j, 1 - 2j]]
 S, X, Y, Z = sp.symbols("s x y z")

@@ -9,10 +9,14 @@ import re
 from pathlib import Path
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from quatbook.exercises import Feedback
+
+# A warning would reach the notebook's stderr, which fails the book's build.
+pytestmark = pytest.mark.filterwarnings("error")
 
 TOPICS = ["euler", "algebra", "matrix_forms", "rotation", "double_cover", "interpolation"]
 MODULES = {topic: importlib.import_module(f"quatbook.exercises.{topic}") for topic in TOPICS}
@@ -34,7 +38,7 @@ answers = st.recursive(
 )
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(answer=answers, index=st.integers(0, len(CHECKERS) - 1))
 def test_checkers_never_raise(answer, index):
     fb = CHECKERS[index](answer)

@@ -8,6 +8,9 @@ import quatbook as qb
 from quatbook.exercises import Feedback
 from quatbook.exercises import rotation as ex
 
+# A warning would reach the notebook's stderr, which fails the book's build.
+pytestmark = pytest.mark.filterwarnings("error")
+
 S3 = np.sqrt(3) / 2
 CHECKERS = [ex.check_quaternion_of_turn, ex.check_rotate_vector, ex.check_axis_angle, ex.check_compose, ex.check_x_to_y]
 

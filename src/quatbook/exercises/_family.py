@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._feedback import Malformed, StudentError, Unanswered, as_array, call_student
+from ._feedback import Malformed, StudentError, Unanswered, as_array, call_student, sympy_entries
 
 __all__ = ["Family", "as_family", "circle_gaps"]
 
@@ -111,12 +111,7 @@ def as_family(answer, what="a family of quaternions q(t)"):
     if type(answer).__name__ == "Quaternion" and hasattr(answer, "a"):
         answer = [answer.a, answer.b, answer.c, answer.d]
     if isinstance(answer, (list, tuple)):
-        if any(isinstance(a, str) for a in answer):
-            raise Malformed("Expected sympy expressions, got text; build them from a sympy Symbol.")
-        try:
-            answer = sympy.Matrix([sympy.sympify(a, strict=True) for a in answer])
-        except (sympy.SympifyError, TypeError, ValueError):
-            raise Malformed(f"Expected {what}: a function of t or four sympy expressions in t.") from None
+        answer = sympy.Matrix(sympy_entries(answer, "four sympy expressions in t"))
     if not isinstance(answer, sympy.MatrixBase):
         raise Malformed(
             f"Expected {what}: a Python function of one parameter, or four sympy "

@@ -34,6 +34,7 @@ __all__ = [
     "call_student",
     "as_returned",
     "as_sympy",
+    "sympy_entries",
 ]
 
 #: Hints for the typical mistakes, keyed by a short code. A checker that
@@ -567,6 +568,36 @@ def _short(value):
     return repr(value)
 
 
+def sympy_entries(values, what="sympy expressions"):
+    """Convert each value to a sympy expression (strictly: text is refused), or raise Malformed.
+
+    Examples
+    --------
+    >>> sympy_entries([1, 0.5])
+    [1, 0.500000000000000]
+    >>> sympy_entries(["x"])
+    Traceback (most recent call last):
+    ...
+    quatbook.exercises._feedback.Malformed: Expected sympy expressions; an entry is the string 'x' (text is not evaluated).
+    """
+    import sympy
+
+    out = []
+    for value in values:
+        if isinstance(value, (str, bytes)):
+            raise Malformed(f"Expected {what}; an entry is the string {value!r} (text is not evaluated).")
+        if isinstance(value, bool) or value is None or value is Ellipsis:
+            raise Malformed(f"Expected {what}; an entry is {value!r}.")
+        try:
+            expr = sympy.sympify(value, strict=True)
+        except Exception:  # sympify raises several kinds of errors on odd input
+            raise Malformed(f"Expected {what}; an entry is {_describe(value)}.") from None
+        if not isinstance(expr, sympy.Expr):
+            raise Malformed(f"Expected {what}; an entry is {_describe(value)}, not an expression.")
+        out.append(expr)
+    return out
+
+
 def as_sympy(answer, what="a sympy expression"):
     """Coerce an answer to a sympy object (expression or matrix), refusing strings.
 
@@ -603,11 +634,13 @@ def as_sympy(answer, what="a sympy expression"):
     elif isinstance(answer, (list, tuple, np.ndarray)):
         try:
             entries = np.array(answer, dtype=object)
-            if entries.ndim not in (1, 2) or any(isinstance(e, (str, bytes)) for e in entries.flat):
-                raise ValueError
-            expr = sympy.Matrix(entries.tolist()).applyfunc(lambda e: sympy.sympify(e, strict=True))
-        except (ValueError, TypeError, sympy.SympifyError):
-            raise Malformed(f"Expected {what}, got a list or array that is not a matrix of sympy expressions.") from None
+        except Exception:  # numpy refuses ragged nesting in several ways
+            entries = None
+        if entries is None or entries.ndim not in (1, 2) or entries.size == 0:
+            raise Malformed(f"Expected {what}, got a list or array that is not a matrix of sympy expressions.")
+        values = sympy_entries(entries.ravel().tolist(), what)
+        rows = entries.shape[0]
+        expr = sympy.Matrix(rows, len(values) // rows, values)
     else:
         raise Malformed(f"Expected {what}, got {_describe(answer)}.")
     if isinstance(expr, sympy.MatrixBase):

@@ -28,6 +28,7 @@ from ._feedback import (
     as_sympy,
     call_student,
     checker,
+    sympy_entries,
 )
 
 __all__ = ["check_product", "check_inverse", "check_multiply_function", "P", "Q"]
@@ -106,12 +107,7 @@ def _as_symbolic_quaternion(answer, names):
     if type(answer).__name__ == "Quaternion" and hasattr(answer, "a"):
         answer = sp.Matrix([answer.a, answer.b, answer.c, answer.d])
     if isinstance(answer, (list, tuple)):
-        if any(isinstance(a, str) for a in answer):
-            raise Malformed("Expected sympy expressions, got text; build them from sympy symbols.")
-        try:
-            answer = sp.Matrix([sp.sympify(a, strict=True) for a in answer])
-        except (sp.SympifyError, TypeError, ValueError):
-            raise Malformed("Expected four sympy expressions in s, x, y, z.") from None
+        answer = sp.Matrix(sympy_entries(answer, "four sympy expressions in s, x, y, z"))
     expr = as_sympy(answer, what="four sympy expressions (a Matrix or a list)")
     if not isinstance(expr, sp.MatrixBase) or len(expr) != 4:
         raise Malformed("Expected four components (w, x, y, z): a sympy Matrix or a list of four expressions.")
