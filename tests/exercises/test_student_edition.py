@@ -2,9 +2,10 @@
 
 Builds the fixture book tests/fixtures/exercises_book twice (strict, ``-W``): with the solutions
 shown every solution marker is in the page; with them hidden none is anywhere in the output (HTML,
-search index, the copied sources), while the exercises and the text around them remain.
+search index, the copied sources and the download notebook), while the exercises and the text around them remain.
 """
 
+import json
 import re
 import shutil
 import subprocess
@@ -43,9 +44,12 @@ def _site_text(html):
 
 @pytest.mark.book
 def test_student_edition_shown_has_every_solution(tmp_path):
-    page = (_build(tmp_path, hide=False) / "chapter.html").read_text()
+    html = _build(tmp_path, hide=False)
+    page = (html / "chapter.html").read_text()
     for marker in SOLUTION_MARKERS + KEPT_MARKERS:
         assert marker in page, marker
+    notebook = (html / "_sources" / "chapter.ipynb").read_text()
+    assert "SOLUTION-CODE-GATED" in notebook and "SOLUTION-PROSE-PLAIN" in notebook
     assert "✔ Correct" in page
 
 
@@ -56,6 +60,9 @@ def test_student_edition_hidden_has_no_solution_anywhere(tmp_path):
     leaks = {str(path.relative_to(html)): marker for path, text in site.items()
              for marker in SOLUTION_MARKERS if marker in text}
     assert leaks == {}
+    notebook = json.loads(site[html / "_sources" / "chapter.ipynb"])  # the download notebook: stripped, valid
+    sources = "".join("".join(cell["source"]) for cell in notebook["cells"])
+    assert "EXERCISE-TEXT-GATED" in sources and "ex.check_quaternion_of_turn(answer)" in sources
     page = site[html / "chapter.html"]
     for marker in KEPT_MARKERS:
         assert marker in page, marker

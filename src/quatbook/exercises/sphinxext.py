@@ -198,5 +198,6 @@ def setup(app):
     app.add_node(hidden_solution_start)
     app.add_directive("solution-start", HidingSolutionStartDirective, override=True)
     app.add_transform(RemoveHiddenGatedSolutions)
-    app.connect("build-finished", _strip_copied_sources)
+    # Late (default is 500), so that notebooks other extensions write into _sources/ are stripped too.
+    app.connect("build-finished", _strip_copied_sources, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
