@@ -12,6 +12,17 @@ Modules: :mod:`~quatbook.exercises.euler`, :mod:`~quatbook.exercises.algebra`,
 :mod:`~quatbook.exercises.matrix_forms`, :mod:`~quatbook.exercises.rotation`,
 :mod:`~quatbook.exercises.double_cover`, :mod:`~quatbook.exercises.interpolation`.
 
+Notes
+-----
+In the book every exercise is an ``{exercise}`` directive labelled with its id
+``ex-<topic>-<name>``, a starter cell ``answer = ...`` (the checker says "not
+answered yet" for the untouched ``...``), a cell calling the checker, and a
+gated ``{solution-start}`` ... ``{solution-end}`` dropdown whose code cell
+ends with ``check(answer).require()``, which fails the build if the solution
+fails. The ready-to-paste blocks are in ``book/_exercises/<topic>.md``. For
+the student edition (``hide_solutions``) add :mod:`quatbook.exercises.sphinxext`
+to the Sphinx extensions, after ``sphinx_exercise``.
+
 Examples
 --------
 >>> from quatbook.exercises import rotation as ex
