@@ -41,6 +41,7 @@ __all__ = [
     "add_label",
     "add_arrow",
     "add_polyline",
+    "polyline",
     "add_points",
     "write_scene_files",
     "export_vtksz",

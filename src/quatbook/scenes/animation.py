@@ -36,6 +36,7 @@ FRAME_SECONDS = 0.08
 #: Pixel size of the GIF (smaller than the stills: GIF frames are stored whole).
 GIF_SIZE = (720, 480)
 NOSE = np.array([0.6, 0.0, 0.0])
+NEAR_WHITE = 245
 
 LEGEND = (
     ("left: SLERP", PALETTE["blue"]),
@@ -107,7 +108,7 @@ class SideBySide:
             self.plotter.enable_anti_aliasing("ssaa")
         self.bodies = {}
         for column, key, title, color in ((0, "slerp", "SLERP", PALETTE["blue"]),
-                                          (1, "euler", "Euler angles, linearly",
+                                          (1, "euler", "Euler angles, linear",
                                            PALETTE["vermillion"])):
             self.plotter.subplot(0, column)
             self.plotter.set_background("white")
@@ -118,8 +119,8 @@ class SideBySide:
             self.plotter.add_mesh(trail, color=color, name=f"{key}-trail", smooth_shading=True)
             self.bodies[key] = (trail, add_body(self.plotter, self.paths[key][0],
                                                 name=f"{key}-body"))
-            self.plotter.add_text(title, position="upper_edge", font_size=16, color=color,
-                                  name=f"{key}-title")
+            self.plotter.add_text(title, position="upper_edge", color=color, name=f"{key}-title",
+                                  font_size=max(10, round(15 * window_size[0] / WINDOW_SIZE[0])))
             self.plotter.camera_position = [(2.6, -2.2, 1.6), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
             self.plotter.camera.zoom(1.1)
         self._rest = {part: mesh.points.copy() for part, mesh in body_parts().items()}
@@ -187,7 +188,9 @@ def write_animation(builder, png_path, gif_path):
     strip = Image.fromarray(np.concatenate(images[::6], axis=0))
     palette = strip.quantize(colors=64, method=Image.Quantize.MEDIANCUT)
     frames = [np.asarray(Image.fromarray(im).quantize(palette=palette, dither=Image.Dither.NONE)
-                         .convert("RGB")) for im in images]
+                         .convert("RGB")).copy() for im in images]
+    for f in frames:
+        f[(f >= NEAR_WHITE).all(axis=-1)] = 255  # the palette's near-white back to the page's white
     gif_path = Path(gif_path)
     iio.imwrite(gif_path, np.stack(frames), extension=".gif", plugin="pillow",
                 duration=int(FRAME_SECONDS * 1000), loop=0, optimize=True)

@@ -138,7 +138,7 @@ def _circle_panel(p, label="plane of q₀, q₁ in S³"):
     add_polyline(p, _plane_points(np.stack([np.cos(s), np.sin(s)], axis=-1)), PALETTE["grey"],
                  radius=0.006, closed=True, name="unit-circle")
     add_points(p, PLANE_CENTRE, PALETTE["black"], radius=0.03, name="origin")
-    add_label(p, PLANE_CENTRE + np.array([0.0, -0.9, 1.4 * PLANE_RADIUS]), label,
+    add_label(p, PLANE_CENTRE + np.array([0.0, -0.9, 1.62 * PLANE_RADIUS]), label,
               PALETTE["black"], font_size=24)
 
 
