@@ -10,8 +10,8 @@ Functions never modify their arguments; they return new arrays.
 
 References
 ----------
-.. [1] Z. Šír, *Rotace ve 3D a kvaterniony*, lecture, MÚ UK.
-.. [2] W. R. Hamilton, "On quaternions", Philosophical Magazine, 1844.
+- Z. Šír, *Rotace ve 3D a kvaterniony*, lecture, MÚ UK.
+- W. R. Hamilton, "On quaternions", Philosophical Magazine, 1844.
 """
 
 from __future__ import annotations

@@ -17,7 +17,7 @@ Tait-Bryan ones (``xyz``, ``xzy``, ``yxz``, ``yzx``, ``zxy``, ``zyx``) and the s
 proper Euler ones (``xyx``, ``xzx``, ``yxy``, ``yzy``, ``zxz``, ``zyz``), each in
 both cases.
 
-``seq="lecture"`` is the lecture's matrix [1]_ ::
+``seq="lecture"`` is the lecture's matrix (Šír, lecture) ::
 
     R(α, β, γ) = [[ cos α, sin α, 0],   [[cos β, 0, -sin β],   [[1,  0,     0    ],
                   [-sin α, cos α, 0], ·  [0,     1,  0    ], ·  [0,  cos γ, sin γ],
@@ -34,9 +34,9 @@ sequence ``"ZYX"`` with angles ``(-α, -β, -γ)``, and
 
 References
 ----------
-.. [1] Z. Šír, *Rotace ve 3D a kvaterniony*, lecture, MÚ UK.
-.. [2] E. Bernardes and S. Viollet, "Quaternion to Euler angles conversion: a
-   direct, general and computationally efficient method", PLoS ONE 17(11), 2022.
+- Z. Šír, *Rotace ve 3D a kvaterniony*, lecture, MÚ UK.
+- E. Bernardes and S. Viollet, "Quaternion to Euler angles conversion: a
+  direct, general and computationally efficient method", PLoS ONE 17(11), 2022.
 """
 
 from __future__ import annotations
@@ -147,7 +147,7 @@ def as_euler(q, seq, degrees=False) -> np.ndarray:
     Angles follow scipy's ranges: the first and third in ``[-π, π]``; the
     second in ``[0, π]`` for proper Euler sequences (``"zxz"``, ...) and in
     ``[-π/2, π/2]`` for Tait-Bryan ones (``"xyz"``, ...) and for ``"lecture"``.
-    Uses the direct method of Bernardes and Viollet [2]_, which is also
+    Uses the direct method of Bernardes and Viollet (Bernardes and Viollet 2022), which is also
     scipy's. At gimbal lock (second angle within 1e-7 of its end points) only
     the sum or difference of the other two is determined; like scipy, the
     third angle is then set to 0 and the first carries the rotation (scipy

@@ -20,10 +20,10 @@ infinity; a fibre through ``-1`` becomes a straight line.
 
 References
 ----------
-.. [1] H. Hopf, "Über die Abbildungen der dreidimensionalen Sphäre auf die
-   Kugelfläche", Mathematische Annalen 104, 1931.
-.. [2] D. W. Lyons, "An elementary introduction to the Hopf fibration",
-   Mathematics Magazine 76(2), 2003.
+- H. Hopf, "Über die Abbildungen der dreidimensionalen Sphäre auf die
+  Kugelfläche", Mathematische Annalen 104, 1931.
+- D. W. Lyons, "An elementary introduction to the Hopf fibration",
+  Mathematics Magazine 76(2), 2003.
 """
 
 from __future__ import annotations

@@ -18,15 +18,15 @@ every segment then takes the short way, as the lecture prescribes.
 
 Continuity: :func:`piecewise_slerp` (the lecture's "lomená sférická čára") is
 continuous but its velocity jumps at the knots (C0). :func:`spline` is Shoemake's
-squad with the tangents of Dam, Koch and Lillholm [2]_: it passes through the
+squad with the tangents of Dam, Koch and Lillholm (Dam, Koch and Lillholm 1998): it passes through the
 keys and its first derivative is continuous across the knots (C1); the second
 derivative jumps.
 
 References
 ----------
-.. [1] K. Shoemake, "Animating rotation with quaternion curves", SIGGRAPH 1985.
-.. [2] E. B. Dam, M. Koch, M. Lillholm, "Quaternions, interpolation and
-   animation", Technical Report DIKU-TR-98/5, University of Copenhagen, 1998.
+- K. Shoemake, "Animating rotation with quaternion curves", SIGGRAPH 1985.
+- E. B. Dam, M. Koch, M. Lillholm, "Quaternions, interpolation and
+  animation", Technical Report DIKU-TR-98/5, University of Copenhagen, 1998.
 """
 
 from __future__ import annotations

@@ -6,7 +6,7 @@ lecture's ``q = (s, v)``); vectors have shape ``(..., 3)``; leading dimensions
 broadcast like numpy; Hamilton's product. Rotations are **active**: the unit
 quaternion ``q = (cos α, n sin α)`` turns a vector ``r`` into the vector part
 of ``q r q̄``, the rotation about ``n`` by ``2α`` counterclockwise (right-hand
-rule) [1]_. ``q`` and ``-q`` give the same rotation.
+rule) (Šír, lecture). ``q`` and ``-q`` give the same rotation.
 
 A nonzero quaternion that is not of unit norm is accepted wherever a rotation
 is meant and stands for the rotation of ``q / ‖q‖`` (lecture, formula (2)); the
@@ -16,9 +16,9 @@ Matrices act on column vectors: ``as_matrix(q) @ v == rotate(q, v)``.
 
 References
 ----------
-.. [1] Z. Šír, *Rotace ve 3D a kvaterniony*, lecture, MÚ UK.
-.. [2] F. L. Markley, "Unit quaternion from rotation matrix", Journal of
-   Guidance, Control, and Dynamics 31(2), 2008.
+- Z. Šír, *Rotace ve 3D a kvaterniony*, lecture, MÚ UK.
+- F. L. Markley, "Unit quaternion from rotation matrix", Journal of
+  Guidance, Control, and Dynamics 31(2), 2008.
 """
 
 from __future__ import annotations
@@ -373,7 +373,7 @@ def _from_matrix_kernel(m: np.ndarray) -> np.ndarray:
 def from_matrix(m) -> np.ndarray:
     """Unit quaternion of a rotation matrix: ``as_matrix(from_matrix(m)) == m``.
 
-    Uses Markley's method [2]_ (of the four ways to read ``q`` off ``m`` it
+    Uses Markley's method (Markley 2008) (of the four ways to read ``q`` off ``m`` it
     takes the best conditioned), so rotations by exactly π about any axis come
     out right. The result is :func:`canonical` (``w >= 0``).
 
