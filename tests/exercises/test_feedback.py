@@ -151,3 +151,26 @@ def test_as_sympy_odd_nesting_is_malformed():
     """Regression: sympy.Matrix([[], None]) raised ZeroDivisionError through the checker (found by hypothesis)."""
     with pytest.raises(Malformed):
         as_sympy(([], None))
+
+
+def test_call_student_stops_a_function_that_hangs():
+    def forever(x):
+        while True:
+            pass
+
+    with pytest.raises(StudentError, match="did not return within 0.2 s"):
+        call_student(forever, 1, time_limit=0.2)
+    assert call_student(lambda x: x + 1, 1, time_limit=0.2) == 2
+
+
+def test_checker_with_a_hanging_student_function_gives_feedback(monkeypatch):
+    from quatbook.exercises import _feedback, algebra
+
+    monkeypatch.setattr(_feedback, "CALL_TIME_LIMIT", 0.2)
+
+    def forever(p, q):
+        while True:
+            pass
+
+    fb = algebra.check_multiply_function(forever)
+    assert fb.status == "wrong" and "did not return" in fb.message

@@ -516,8 +516,45 @@ def as_function(answer, what="a function"):
     return answer
 
 
-def call_student(function, *args):
-    """Call the student's function; turn any exception into a StudentError.
+#: Seconds one call of a student's function may take (where the platform allows a limit).
+CALL_TIME_LIMIT = 5.0
+
+
+class _TimeLimit(BaseException):
+    """Raised by the alarm inside a student's function that runs too long."""
+
+
+def _limited(function, args, seconds):
+    import signal
+    import threading
+
+    if not hasattr(signal, "setitimer") or threading.current_thread() is not threading.main_thread():
+        return function(*args)
+
+    def alarm(signum, frame):
+        raise _TimeLimit
+
+    previous = signal.signal(signal.SIGALRM, alarm)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        return function(*args)
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def call_student(function, *args, time_limit=None):
+    """Call the student's function; turn any exception (or a call that hangs) into a StudentError.
+
+    Parameters
+    ----------
+    function : callable
+    *args
+        Its arguments.
+    time_limit : float, optional
+        Seconds the call may take; :data:`CALL_TIME_LIMIT` by default. The
+        limit is enforced with SIGALRM on POSIX in the main thread (where
+        notebook cells run), and not enforced elsewhere.
 
     Examples
     --------
@@ -529,9 +566,15 @@ def call_student(function, *args):
     quatbook.exercises._feedback.StudentError: Your function raised ZeroDivisionError (division by zero) for the input 0.
     """
     shown = ", ".join(_short(a) for a in args)
+    seconds = CALL_TIME_LIMIT if time_limit is None else time_limit
     try:
         with np.errstate(all="ignore"):
-            return function(*args)
+            return _limited(function, args, seconds)
+    except _TimeLimit:
+        raise StudentError(
+            f"Your function did not return within {seconds:g} s for the input {shown}. "
+            "Is there a loop that never ends?"
+        ) from None
     except Exception as error:  # the student's code may raise anything
         raise StudentError(
             f"Your function raised {type(error).__name__} ({error}) for the input {shown}."
