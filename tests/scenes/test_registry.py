@@ -115,3 +115,20 @@ def test_add_arrow_zero_vector_raises():
     with pytest.raises(ValueError, match="Expected `vector` to be nonzero"):
         _render.add_arrow(p, (0, 0, 0), (0, 0, 0), "black")
     p.close()
+
+
+def test_show_scene_displays_exactly_one_output(tmp_path, monkeypatch):
+    import IPython.display
+
+    shown = []
+    monkeypatch.setattr(IPython.display, "display", lambda *objs: shown.extend(objs))
+    result = scenes.show_scene("belt-trick", output_dir=tmp_path, url_prefix="../_static/scenes/")
+    assert result is None
+    assert len(shown) == 1 and isinstance(shown[0], scenes.SceneOutput)
+    assert 'data-scene="belt-trick"' in shown[0]._repr_mimebundle_()["text/html"]
+
+
+def test_show_scene_unknown_name_raises_before_rendering(tmp_path):
+    with pytest.raises(ValueError, match="Expected `name` to be one of"):
+        scenes.show_scene("gimbal", output_dir=tmp_path)
+    assert not any(tmp_path.iterdir())
