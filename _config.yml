@@ -11,7 +11,6 @@ exclude_patterns:
   - benchmarks
   - README.md
   - LICENSE*
-  - book/_exercises
   - tools
   - .pytest_cache
   - .hypothesis
@@ -76,6 +75,7 @@ sphinx:
       - sphinxcontrib.bibtex
       - sphinx_proof
       - sphinx_exercise
+      - quatbook.exercises.sphinxext   # the student edition: solutions removed, not collapsed
       - sphinx.ext.autodoc
       - sphinx.ext.autosummary
       - sphinx.ext.napoleon

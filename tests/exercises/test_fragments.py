@@ -1,4 +1,4 @@
-"""Execute each chapter's exercise fragment (book/_exercises/<topic>.md) as a notebook.
+"""Execute each chapter's exercises (the section ``## Exercises`` of book/<topic>.md) as a notebook.
 
 With the solutions in place every cell runs (each solution cell calls ``.require()``) and every
 checker cell, run on the untouched starter ``answer = ...``, says "Not answered yet". Then, in the
@@ -17,7 +17,9 @@ from nbclient import NotebookClient
 
 from quatbook.exercises import MISTAKES
 
-FRAGMENTS = Path(__file__).resolve().parents[2] / "book" / "_exercises"
+ROOT = Path(__file__).resolve().parents[2]
+BOOK = ROOT / "book"
+CHAPTERS = ("euler", "algebra", "matrix_forms", "rotation", "double_cover", "interpolation")
 TIMEOUT = 300
 
 # exercise id -> wrong answers: (source of the starter cell, expected mistake code or "malformed").
@@ -145,7 +147,41 @@ EXPECTED_TEXT = {
 
 
 def _fragments():
-    return sorted(FRAGMENTS.glob("*.md"))
+    return [BOOK / f"{topic}.md" for topic in CHAPTERS]
+
+
+SECTION = re.compile(r"^## Exercises\n(.*?)^## ", re.MULTILINE | re.DOTALL)
+PREAMBLE = """---
+jupytext:
+  text_representation:
+    format_name: myst
+kernelspec:
+  display_name: Python 3
+  language: python
+  name: python3
+---
+
+```{code-cell} ipython3
+import numpy as np
+import sympy as sp
+
+import quatbook as qb
+```
+
+"""
+
+
+def exercise_notebook(chapter):
+    """The chapter's exercise section as a notebook, after the imports every chapter makes."""
+    match = SECTION.search(chapter.read_text())
+    assert match, f"{chapter.name} has no '## Exercises' section followed by another section"
+    return jupytext.reads(PREAMBLE + match.group(1), fmt="md:myst")
+
+
+def test_exercise_section_is_found_in_a_page():
+    page = "# T\n\n## Exercises\n\n```{code-cell} ipython3\nx = 1\n```\n\n## Summary\n\nDone.\n"
+    notebook = jupytext.reads(PREAMBLE + SECTION.search(page).group(1), fmt="md:myst")
+    assert [cell.source for cell in notebook.cells if cell.cell_type == "code"][-1] == "x = 1"
 
 
 def _exercises(notebook):
@@ -179,7 +215,7 @@ def _expected(code):
 
 @pytest.mark.parametrize("fragment", _fragments(), ids=lambda p: p.stem)
 def test_fragment_solutions_pass_and_wrong_answers_get_their_hints(fragment):
-    notebook = jupytext.read(fragment, fmt="md:myst")
+    notebook = exercise_notebook(fragment)
     exercises = _exercises(notebook)
     topic = fragment.stem.replace("_", "-")
     assert len(exercises) >= 3
@@ -207,41 +243,14 @@ def test_fragment_solutions_pass_and_wrong_answers_get_their_hints(fragment):
                 assert "Correct" not in text, (label, text)
 
 
-HEADER = """---
-jupytext:
-  text_representation:
-    format_name: myst
-kernelspec:
-  display_name: Python 3
-  language: python
-  name: python3
----
-
-# Exercises: {topic}
-
-"""
-
-
-@pytest.mark.book
-def test_fragments_build_strictly_as_pages(tmp_path):
-    """Every fragment, as a page of a small book, builds with -W (directives, labels, execution)."""
-    import shutil
-    import subprocess
-    import sys
-
-    book = tmp_path / "book"
-    shutil.copytree(FRAGMENTS.parent.parent / "tests" / "fixtures" / "exercises_book", book)
-    (book / "chapter.md").unlink()
-    pages = []
-    for fragment in _fragments():
-        (book / fragment.name).write_text(HEADER.format(topic=fragment.stem) + fragment.read_text())
-        pages.append(f"  - file: {fragment.stem}")
-    (book / "_toc.yml").write_text("format: jb-book\nroot: index\nchapters:\n" + "\n".join(pages) + "\n")
-    result = subprocess.run(
-        [str(Path(sys.executable).with_name("jupyter-book")), "build", str(book), "--path-output",
-         str(tmp_path / "out"), "-W", "-n", "--keep-going"],
-        capture_output=True, text=True, timeout=1200,
-    )
-    assert result.returncode == 0, result.stdout[-4000:] + result.stderr[-4000:]
-    html = (tmp_path / "out" / "_build" / "html" / "rotation.html").read_text()
-    assert "ex-rotation-x-to-y" in html and "✔ Correct" in html
+def test_built_chapters_show_each_solution_checked():
+    """In the built site, every solution's checker says Correct (the build runs them with .require())."""
+    site = ROOT / "_build" / "html" / "book"
+    if not site.is_dir():
+        pytest.fail("No built site: run `make book` first (make test does it).", pytrace=False)
+    for chapter in _fragments():
+        html = (site / f"{chapter.stem}.html").read_text()
+        labels = _exercises(exercise_notebook(chapter))
+        for label in labels:
+            assert f'id="{label}"' in html, (chapter.stem, label)
+        assert html.count("✔ Correct") >= len(labels), chapter.stem

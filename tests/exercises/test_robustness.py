@@ -65,10 +65,10 @@ def test_checker_modules_evaluate_no_text():
             assert "strict=True" in call, (path.name, call)  # strict: a string is refused, never parsed
 
 
-def test_every_exercise_has_a_fragment_block():
-    fragments = Path(__file__).resolve().parents[2] / "book" / "_exercises"
+def test_every_exercise_is_in_its_chapter():
+    book = Path(__file__).resolve().parents[2] / "book"
     for topic, module in MODULES.items():
-        text = (fragments / f"{topic}.md").read_text()
+        text = (book / f"{topic}.md").read_text()
         for name in module.__all__:
             if name.startswith("check_"):
                 checker = getattr(module, name)

@@ -19,7 +19,8 @@ In the book every exercise is an ``{exercise}`` directive labelled with its id
 answered yet" for the untouched ``...``), a cell calling the checker, and a
 gated ``{solution-start}`` ... ``{solution-end}`` dropdown whose code cell
 ends with ``check(answer).require()``, which fails the build if the solution
-fails. The ready-to-paste blocks are in ``book/_exercises/<topic>.md``. For
+fails. The exercises of chapter ``<topic>`` are in the section "Exercises" of
+``book/<topic>.md`` and use the checkers of ``quatbook.exercises.<topic>``. For
 the student edition (``hide_solutions``) add :mod:`quatbook.exercises.sphinxext`
 to the Sphinx extensions, after ``sphinx_exercise``.
 
