@@ -24,6 +24,7 @@ def make_book(tmp_path):
     shutil.copytree(FIXTURE, book)
     shutil.copy(ROOT / "_config.yml", book / "_config.yml")
     shutil.copy(ROOT / "book" / "references.bib", book / "book" / "references.bib")
+    shutil.copytree(ROOT / "book" / "_ext", book / "book" / "_ext")
     (book / "book" / "_static").mkdir()
     return book
 
