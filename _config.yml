@@ -81,6 +81,7 @@ sphinx:
       - sphinx.ext.napoleon
       - quatbook_site
     html_static_path: ["book/_static"]
+    html_css_files: ["quatbook.css"]
     html_context:
       default_mode: light     # pydata-sphinx-theme logs a console error without it
     mathjax_path: "mathjax/tex-chtml.js"

@@ -26,6 +26,7 @@ def make_book(tmp_path):
     shutil.copy(ROOT / "book" / "references.bib", book / "book" / "references.bib")
     shutil.copytree(ROOT / "book" / "_ext", book / "book" / "_ext")
     (book / "book" / "_static").mkdir()
+    shutil.copy(ROOT / "book" / "_static" / "quatbook.css", book / "book" / "_static")
     return book
 
 
