@@ -128,10 +128,20 @@ def show(label):
         If a step does not verify (the message names the step and its residual), or if
         the negative twin is accepted (the check could not fail).
 
+    Returns
+    -------
+    LedgerDisplay
+        Its ``_repr_html_`` (what the website shows) is a table with one row per step:
+        the step's mathematics split at each ``=``, the check mark (with "verified" for
+        screen readers), the method and the reason; its ``_repr_latex_`` is one
+        ``aligned`` block for other front ends.
+
     Examples
     --------
     >>> block = show("prop-noncommutative")
     >>> block._repr_latex_().startswith("$$")
+    True
+    >>> block._repr_html_().count('<th scope="row"') == len(verify("prop-noncommutative").steps)
     True
     """
     result = run(label)
@@ -157,6 +167,8 @@ def show_twin(label):
     --------
     >>> "residual" in show_twin("prop-noncommutative")._repr_latex_()
     True
+    >>> "rejected" in show_twin("prop-noncommutative")._repr_html_()
+    True
     """
     result = run(label)
     if not result.twin_rejected:
@@ -173,6 +185,8 @@ def show_errata():
     Examples
     --------
     >>> "corrected" in show_errata()._repr_latex_()
+    True
+    >>> show_errata()._repr_html_().count("<li ") == len(errata())
     True
     """
     return render_errata(errata())
