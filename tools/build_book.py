@@ -13,12 +13,40 @@ do not fail the run.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import os
+import shutil
 import sys
 import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+
+
+def package_digest(root: Path) -> str:
+    """A digest of the package's source: the executed pages depend on it as much as on their own text."""
+    digest = hashlib.sha256()
+    for path in sorted((root / "src" / "quatbook").rglob("*.py")):
+        digest.update(path.relative_to(root).as_posix().encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()
+
+
+def drop_stale_cache(root: Path, out: Path) -> None:
+    """Forget executed notebooks when the package changed since they ran.
+
+    myst-nb's cache is keyed on each notebook's own cells, so after a change in ``quatbook`` a cached
+    page would still show the outputs (and the verified proofs) of the old code.
+    """
+    stamp = out / ".quatbook-digest"
+    current = package_digest(root)
+    if stamp.is_file() and stamp.read_text() == current:
+        return
+    if (out / ".jupyter_cache").exists():
+        print("quatbook changed since the last build: executing every page again.")
+        shutil.rmtree(out / ".jupyter_cache")
+    out.mkdir(parents=True, exist_ok=True)
+    stamp.write_text(current)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -54,6 +82,8 @@ def main(argv: list[str] | None = None) -> int:
     overrides["latex_individualpages"] = False
 
     out = (args.output or root / "_build").resolve()
+    if (root / "src" / "quatbook").is_dir():
+        drop_stale_cache(root, out)
     result = build_sphinx(
         root,
         out / "html",

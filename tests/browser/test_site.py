@@ -150,3 +150,29 @@ def test_no_page_references_another_host_for_assets(site_dir):
         if urls:
             offenders[page.relative_to(SITE).as_posix()] = urls[:5]
     assert offenders == {}, offenders
+
+
+PAGE_BUDGET_BYTES = 3_000_000
+SHARED_VIEWER = "_static/scenes/viewer.html"
+
+
+def test_page_weight_within_budget(browser_page, site_url, page_path):
+    """Everything a page loads (HTML, theme, MathJax and its fonts, pictures, animations), read to the
+    bottom, stays within 3 MB; only the shared 3D viewer, loaded on demand, is not counted."""
+    sizes = {}
+
+    def record(response):
+        if SHARED_VIEWER not in response.url and response.ok:
+            try:
+                sizes[response.url] = len(response.body())
+            except Exception:  # a response without a body (a redirect): nothing to count
+                pass
+
+    browser_page.on("response", record)
+    open_page(browser_page, site_url, page_path)
+    browser_page.evaluate("() => window.scrollTo(0, document.body.scrollHeight)")
+    browser_page.wait_for_load_state("networkidle")
+    total = sum(sizes.values())
+    largest = sorted(sizes.items(), key=lambda item: -item[1])[:5]
+    assert total > 0
+    assert total <= PAGE_BUDGET_BYTES, f"{page_path}: {total / 1e6:.2f} MB, largest {largest}"
