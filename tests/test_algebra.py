@@ -328,3 +328,13 @@ def test_scalar_and_vector_return_copies(rng):
     qb.scalar(q)[...] = 7
     qb.vector(q)[...] = 7
     np.testing.assert_array_equal(q, q0)
+
+
+def test_log_of_subnormal_vector_part_near_minus_one():
+    """Regression: log of (-1, 0, 0, 2.2e-311) overflowed (theta / |v| = pi / 2.2e-311) and gave NaN;
+    found by the exp/log round-trip property."""
+    q = np.array([-1.0, 0.0, 0.0, 2.225073858507e-311])
+    result = qb.log(q)
+    assert np.all(np.isfinite(result))
+    np.testing.assert_allclose(result, [0.0, 0.0, 0.0, np.pi], rtol=1e-15, atol=0)
+    np.testing.assert_allclose(qb.exp(result), q, rtol=0, atol=1e-15)

@@ -400,11 +400,12 @@ def log(q) -> np.ndarray:
     s, v = q[..., 0], q[..., 1:]
     r = _norm(v)
     theta = np.arctan2(r, s)
-    # theta / r; where r == 0 the vector part v is 0 and so is the result's.
-    factor = np.divide(theta, r, out=np.zeros_like(r), where=r > 0)
+    # The axis n = v / |v| first, then theta n: theta / |v| would overflow for a subnormal v
+    # (q = (-1, 0, 0, 1e-311) has theta ~ pi). Where v == 0 the axis, and the result's vector part, is 0.
+    axis = np.divide(v, r[..., None], out=np.zeros_like(v), where=r[..., None] > 0)
     out = np.empty(q.shape)
     out[..., 0] = np.log(n)
-    out[..., 1:] = factor[..., None] * v
+    out[..., 1:] = theta[..., None] * axis
     negative_real = (r == 0) & (s < 0)
     out[..., 1] = np.where(negative_real, np.pi, out[..., 1])
     return out
