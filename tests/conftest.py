@@ -6,6 +6,9 @@ random value comes from a seeded ``np.random.default_rng``.
 
 from __future__ import annotations
 
+import shutil
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -85,3 +88,32 @@ def pi_rotations() -> tuple[np.ndarray, np.ndarray]:
     axes = PI_AXES / np.linalg.norm(PI_AXES, axis=-1, keepdims=True)
     q = np.concatenate([np.zeros((len(axes), 1)), axes], axis=-1)
     return axes, q
+
+
+# Browser: one Playwright driving Debian's Chromium for the whole session (a second sync Playwright in
+# the same process fails), shared by the browser tests and the ledger's rendering test.
+CHROMIUM_ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
+
+
+@pytest.fixture(scope="session")
+def browser():
+    """Debian's Chromium driven by playwright (playwright cannot download browsers here)."""
+    executable = shutil.which("chromium") or "/usr/bin/chromium"
+    if not Path(executable).exists():
+        pytest.fail("Debian's chromium is missing: run `apt-get install -y chromium` (make test does it).",
+                    pytrace=False)
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=executable, args=CHROMIUM_ARGS)
+        yield browser
+        browser.close()

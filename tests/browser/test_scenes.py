@@ -46,12 +46,26 @@ def _open_scene(page, site_url, name):
 
 
 def _wait_for_drawing(frame_element):
+    """The view once it has drawn something and stopped changing (a heavy scene loads for a while)."""
+    deadline = time.monotonic() + DRAW_TIMEOUT_S
+    previous = None
+    while True:
+        shot = _pixels(frame_element.screenshot())
+        settled = previous is not None and np.array_equal(shot, previous)
+        if (shot.std() > MIN_CANVAS_STD and settled) or time.monotonic() > deadline:
+            return shot
+        previous = shot
+        time.sleep(0.5)
+
+
+def _wait_for_change(frame_element, before):
+    """The view after it has changed from ``before``, or the last one seen when the time is up."""
     deadline = time.monotonic() + DRAW_TIMEOUT_S
     while True:
         shot = _pixels(frame_element.screenshot())
-        if shot.std() > MIN_CANVAS_STD or time.monotonic() > deadline:
+        if np.abs(shot - before).mean() > MIN_DRAG_CHANGE or time.monotonic() > deadline:
             return shot
-        time.sleep(0.5)
+        time.sleep(0.25)
 
 
 @pytest.mark.parametrize("name", sorted(SCENES))
@@ -85,8 +99,7 @@ def test_scene_interactive_view_draws_and_turns_with_a_drag(browser_page, site_u
     page.mouse.down()
     page.mouse.move(x + 160, y + 50, steps=12)
     page.mouse.up()
-    time.sleep(0.5)
-    after = _pixels(frame.screenshot())
+    after = _wait_for_change(frame, before)
     assert np.abs(after - before).mean() > MIN_DRAG_CHANGE, f"{name}: a drag did not turn the view"
     rec = page.recorder
     assert rec.external_requests == [], f"{name}: asked other hosts {rec.external_requests}"

@@ -28,7 +28,6 @@ from quatbook import proofs
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 MATHJAX = ROOT / "node_modules" / "mathjax" / "es5"
-CHROMIUM = "/usr/bin/chromium"
 SHOWN = ("prop-noncommutative", "thm-rodrigues")
 TWIN = "prop-nonunit-rotation"
 PAGE_WIDTHS = (1280, 800)  # a laptop, and a projector at 800 x 600
@@ -133,45 +132,37 @@ class _Quiet(SimpleHTTPRequestHandler):
 
 
 @pytest.mark.browser
-def test_mathjax_typesets_every_piece_and_the_page_never_scrolls_sideways(site):
-    playwright = pytest.importorskip("playwright.sync_api")
-    if not pathlib.Path(CHROMIUM).exists():
-        pytest.skip("needs Debian's chromium")
+def test_mathjax_typesets_every_piece_and_the_page_never_scrolls_sideways(site, browser):
     server = ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(_Quiet, directory=str(site)))
     thread = threading.Thread(target=server.serve_forever, daemon=True)
     thread.start()
     blocked = []
     try:
-        with playwright.sync_playwright() as p:
-            browser = p.chromium.launch(executable_path=CHROMIUM, args=[
-                "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-                "--disable-component-update", "--disable-sync", "--no-first-run"])
-            for width in PAGE_WIDTHS:
-                page = browser.new_page(viewport={"width": width, "height": 900})
-                page.route("**/*", lambda route: route.continue_()
-                           if route.request.url.startswith("http://127.0.0.1:")
-                           else (blocked.append(route.request.url), route.abort()))
-                page.goto(f"http://127.0.0.1:{server.server_port}/index.html")
-                page.wait_for_function("window.MathJax && MathJax.startup && MathJax.startup.promise")
-                page.evaluate("MathJax.startup.promise")
-                seen = page.evaluate("""() => {
-                  const boxes = [...document.querySelectorAll('.quatbook-ledger')];
-                  return {
-                    boxes: boxes.length,
-                    pieces: boxes.map(b => b.querySelectorAll('span.math').length),
-                    typeset: boxes.map(b => b.querySelectorAll('span.math > mjx-container').length),
-                    errors: document.querySelectorAll('mjx-merror').length,
-                    pageWider: document.documentElement.scrollWidth - document.documentElement.clientWidth,
-                    boxWider: boxes.map(b => b.scrollWidth - b.clientWidth),
-                  };
-                }""")
-                assert seen["boxes"] == 4
-                assert seen["typeset"] == seen["pieces"] and min(seen["pieces"]) > 0
-                assert seen["errors"] == 0
-                assert seen["pageWider"] <= 0, width
-                assert max(seen["boxWider"]) <= 0, (width, seen["boxWider"])
-                page.close()
-            browser.close()
+        for width in PAGE_WIDTHS:
+            page = browser.new_page(viewport={"width": width, "height": 900})
+            page.route("**/*", lambda route: route.continue_()
+                       if route.request.url.startswith("http://127.0.0.1:")
+                       else (blocked.append(route.request.url), route.abort()))
+            page.goto(f"http://127.0.0.1:{server.server_port}/index.html")
+            page.wait_for_function("window.MathJax && MathJax.startup && MathJax.startup.promise")
+            page.evaluate("MathJax.startup.promise")
+            seen = page.evaluate("""() => {
+              const boxes = [...document.querySelectorAll('.quatbook-ledger')];
+              return {
+                boxes: boxes.length,
+                pieces: boxes.map(b => b.querySelectorAll('span.math').length),
+                typeset: boxes.map(b => b.querySelectorAll('span.math > mjx-container').length),
+                errors: document.querySelectorAll('mjx-merror').length,
+                pageWider: document.documentElement.scrollWidth - document.documentElement.clientWidth,
+                boxWider: boxes.map(b => b.scrollWidth - b.clientWidth),
+              };
+            }""")
+            assert seen["boxes"] == 4
+            assert seen["typeset"] == seen["pieces"] and min(seen["pieces"]) > 0
+            assert seen["errors"] == 0
+            assert seen["pageWider"] <= 0, width
+            assert max(seen["boxWider"]) <= 0, (width, seen["boxWider"])
+            page.close()
     finally:
         server.shutdown()
         server.server_close()

@@ -34,7 +34,7 @@ N_FRAMES = 36
 PAUSE_FRAMES = 6
 FRAME_SECONDS = 0.08
 #: Pixel size of the GIF (smaller than the stills: GIF frames are stored whole).
-GIF_SIZE = (720, 480)
+GIF_SIZE = (600, 400)
 NOSE = np.array([0.6, 0.0, 0.0])
 NEAR_WHITE = 245
 
