@@ -20,7 +20,7 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 export JUPYTER_PLATFORM_DIRS := 1
 
 
-.PHONY: help book test serve lab lock page sysdeps venv assets clean
+.PHONY: help book test serve lab lock page sysdeps renderdeps venv assets clean
 
 help:
 	@echo "make book     build the website into _build/html (executes every chapter)"
@@ -51,19 +51,29 @@ book/_static/mathjax/tex-chtml.js: node_modules/mathjax/es5/tex-chtml.js
 
 assets: book/_static/mathjax/tex-chtml.js
 
-book: venv assets
+book: venv assets renderdeps
 	@if [ -n "$${CI:-}" ]; then echo "CI: clean build (no execution cache)"; rm -rf _build; fi
 	$(BIN)/python tools/build_book.py --solutions $(SOLUTIONS)
 	@echo
 	@echo "The book is built: $(CURDIR)/_build/html/index.html"
 	@echo "Serve it with 'make serve' and open http://127.0.0.1:$(PORT)/ (the 3D scenes need http)."
 
+# VTK renders the scenes off-screen through EGL with Mesa's software rasteriser.
+renderdeps:
+	@if ! ldconfig -p | grep -q 'libEGL.so.1 '; then \
+	  if [ "$$(id -u)" = "0" ]; then \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libegl1 libgl1-mesa-dri >/dev/null; \
+	  else \
+	    echo "The scenes need EGL and Mesa. Run:  sudo apt-get install -y libegl1 libgl1-mesa-dri"; exit 1; \
+	  fi; \
+	fi
+
 sysdeps:
 	@if ! command -v chromium >/dev/null 2>&1; then \
 	  if [ "$$(id -u)" = "0" ]; then \
-	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium fonts-dejavu-core >/dev/null; \
 	  else \
-	    echo "The browser tests need Debian's chromium. Run:  sudo apt-get install -y chromium"; exit 1; \
+	    echo "The browser tests need Debian's chromium. Run:  sudo apt-get install -y chromium fonts-dejavu-core"; exit 1; \
 	  fi; \
 	fi
 
@@ -79,7 +89,7 @@ lab: venv
 	$(BIN)/jupyter lab --notebook-dir=book
 
 # A strict mini-site with a single page, for writing a chapter: make page PAGE=rotation
-page: venv assets
+page: venv assets renderdeps
 	$(BIN)/python tools/build_book.py --page $(PAGE) --output /tmp/page-$(PAGE)
 
 lock:
