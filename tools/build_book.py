@@ -157,6 +157,11 @@ def main(argv: list[str] | None = None) -> int:
     for service in ("jupyterhub", "binderhub", "colab"):
         parser.add_argument(f"--{service}-url", default="",
                             help=f"show a launch button for this {service} (off when empty)")
+    parser.add_argument("--builder", default="html", choices=["html", "gettext"],
+                        help="'gettext' writes the translation templates (.pot) of every page")
+    parser.add_argument("--language", default="en", choices=["en", "cs"],
+                        help="'cs' builds the Czech edition from locale/cs into <output>/html/cs (its own "
+                             "execution cache in <output>/cs; the notebooks run with QUATBOOK_LANGUAGE=cs)")
     parser.add_argument("--jobs", type=int, default=default_jobs(),
                         help="chapters read and executed at once (default: the number of CPUs, here %(default)s)")
     args = parser.parse_args(argv)
@@ -208,8 +213,16 @@ def main(argv: list[str] | None = None) -> int:
     if args.repo_url:
         overrides["quatbook_repo_url"] = args.repo_url.rstrip("/")
     overrides["latex_individualpages"] = False
+    overrides["gettext_compact"] = False
+    overrides["locale_dirs"] = [(root / "locale").as_posix()]
 
-    out = (args.output or root / "_build").resolve()
+    site = (args.output or root / "_build").resolve()
+    out = site
+    if args.language != "en":
+        # its own build directory: myst-nb keeps its cache and executed notebooks beside the output
+        out = site / args.language
+        overrides["language"] = args.language
+        os.environ["QUATBOOK_LANGUAGE"] = args.language
     # quaternionic's numba cache: one per build directory, so that two builds at once cannot corrupt it
     # (a corrupted cache segfaults the kernel of the "in practice" appendix).
     os.environ.setdefault("NUMBA_CACHE_DIR", str(out / ".numba_cache"))
@@ -224,18 +237,22 @@ def main(argv: list[str] | None = None) -> int:
     try:
         result = build_sphinx(
             root,
-            out / "html",
+            out / args.builder,
             use_external_toc=True,
             noconfig=True,
             path_config=str(root / "_config.yml"),
             confoverrides=overrides,
-            builder="html",
+            builder=args.builder,
             warningiserror=strict,
             keep_going=True,
             jobs=args.jobs,
         )
     finally:
         reap_readers()
+    if args.language != "en" and args.builder == "html" and not isinstance(result, Exception) and not result:
+        edition = site / "html" / args.language
+        shutil.rmtree(edition, ignore_errors=True)
+        shutil.copytree(out / "html", edition)
     site_url = args.site_url or "http://127.0.0.1:8000/"
     if not args.page and re.match(r"^https?://(127\.0\.0\.1|localhost)[:/]", site_url):
         print(f"The notebook downloads install the package from {site_url} (a local server such as make serve). "
