@@ -13,6 +13,8 @@ BIN := $(VENV)/bin
 UV_VERSION := 0.13.15
 PORT ?= 8000
 SOLUTIONS ?= show
+# The editions: English (the source, at the site's root) and Czech (from locale/cs, in cs/).
+LANGUAGES ?= en cs
 # Where the site will be served from: each chapter's .ipynb download installs the package from there.
 SITE_URL ?= http://127.0.0.1:$(PORT)/
 # The book's repository (https://github.com/OWNER/REPO): edit-this-page and open-an-issue buttons, and what
@@ -32,7 +34,7 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 export JUPYTER_PLATFORM_DIRS := 1
 
 
-.PHONY: help book test test-fast serve lab bench lock page sysdeps renderdeps venv assets clean
+.PHONY: help book catalogues test test-fast serve lab bench lock page sysdeps renderdeps venv assets clean
 
 help:
 	@echo "make book     build the website into _build/html (executes every chapter)"
@@ -41,6 +43,8 @@ help:
 	@echo "make serve    serve _build/html on http://127.0.0.1:$(PORT)/"
 	@echo "make lab      open the chapters as notebooks in JupyterLab"
 	@echo "make bench    the benchmarks against the peer libraries (ratios; about 2 minutes)"
+	@echo "make catalogues   after changing the English text: update locale/cs (changed entries become fuzzy)"
+	@echo "make book LANGUAGES=en   only the English edition (faster while writing)"
 	@echo "make book SOLUTIONS=hide   the student edition: no solutions in the HTML"
 	@echo "make book SITE_URL=https://course.example/book/   where the site will be served (notebooks install from there)"
 	@echo "make book REPO_URL=https://github.com/OWNER/REPO   edit-this-page and open-an-issue buttons"
@@ -88,12 +92,20 @@ assets: book/_static/mathjax/tex-chtml.js
 
 book: $(VENV)/.installed-book assets renderdeps
 	@if [ -n "$${CI:-}" ]; then echo "CI: clean build (no execution cache)"; rm -rf _build; fi
-	$(BIN)/python tools/build_book.py --solutions $(SOLUTIONS) --site-url "$(SITE_URL)" \
-	  --jupyterhub-url "$(JUPYTERHUB_URL)" --binderhub-url "$(BINDERHUB_URL)" --colab-url "$(COLAB_URL)" \
-	  --repo-url "$(REPO_URL)"
+	for lang in $(LANGUAGES); do \
+	  $(BIN)/python tools/build_book.py --language $$lang --solutions $(SOLUTIONS) --site-url "$(SITE_URL)" \
+	    --jupyterhub-url "$(JUPYTERHUB_URL)" --binderhub-url "$(BINDERHUB_URL)" --colab-url "$(COLAB_URL)" \
+	    --repo-url "$(REPO_URL)"; \
+	done
 	@echo
 	@echo "The book is built: $(CURDIR)/_build/html/index.html"
 	@echo "Serve it with 'make serve' and open http://127.0.0.1:$(PORT)/ (the 3D scenes need http)."
+
+# The Czech edition's catalogues: the English messages extracted by Sphinx's gettext builder and merged into
+# locale/cs/LC_MESSAGES/*.po by sphinx-intl; a changed English paragraph becomes a fuzzy entry to translate.
+catalogues: $(VENV)/.installed-book assets renderdeps
+	$(BIN)/python tools/catalogues.py update
+	$(BIN)/python tools/catalogues.py check || true
 
 # VTK renders the scenes off-screen through EGL with Mesa's software rasteriser.
 renderdeps:

@@ -104,6 +104,9 @@ sphinx:
       navbar_center: []
       navbar_end: []
       navbar_persistent: []
+      # the theme's buttons (download, full screen, search), then the switch to the same page in the other
+      # edition (English at the root, Czech in cs/), seen on a phone as on a desktop
+      article_header_end: [article-header-buttons.html, quatbook-language.html]
       # sphinx-book-theme's footer, then the book's version, commit and build date, the index and the changelog
       footer_content_items: [author.html, copyright.html, last-updated.html, extra-footer.html,
                              quatbook-build.html]

@@ -37,7 +37,7 @@ ROOT = Path(__file__).resolve().parents[1]
 def package_digest(root: Path) -> str:
     """A digest of the package's source: the executed pages depend on it as much as on their own text."""
     digest = hashlib.sha256()
-    for path in sorted((root / "src" / "quatbook").rglob("*.py")):
+    for path in sorted(p for p in (root / "src" / "quatbook").rglob("*") if p.suffix in (".py", ".mo")):
         digest.update(path.relative_to(root).as_posix().encode())
         digest.update(path.read_bytes())
     return digest.hexdigest()
@@ -204,8 +204,12 @@ def main(argv: list[str] | None = None) -> int:
         toc.write_text(f"format: jb-book\nroot: book/{args.page}\n")
         strict = False
     overrides["external_toc_path"] = toc.as_posix()
-    if args.site_url:
-        overrides["quatbook_site_url"] = args.site_url if args.site_url.endswith("/") else args.site_url + "/"
+    site_url = args.site_url or "http://127.0.0.1:8000/"
+    site_url = site_url if site_url.endswith("/") else site_url + "/"
+    if args.language != "en":
+        site_url += f"{args.language}/"  # the edition's pages, notebooks and wheel live in <site>/<language>/
+    if args.site_url or args.language != "en":
+        overrides["quatbook_site_url"] = site_url
     for service in ("jupyterhub", "binderhub", "colab"):
         url = getattr(args, f"{service}_url")
         if url:
@@ -222,6 +226,7 @@ def main(argv: list[str] | None = None) -> int:
         # its own build directory: myst-nb keeps its cache and executed notebooks beside the output
         out = site / args.language
         overrides["language"] = args.language
+        overrides["translation_progress_classes"] = True  # quatbook_site fails the build on an untranslated one
         os.environ["QUATBOOK_LANGUAGE"] = args.language
     # quaternionic's numba cache: one per build directory, so that two builds at once cannot corrupt it
     # (a corrupted cache segfaults the kernel of the "in practice" appendix).
@@ -253,7 +258,6 @@ def main(argv: list[str] | None = None) -> int:
         edition = site / "html" / args.language
         shutil.rmtree(edition, ignore_errors=True)
         shutil.copytree(out / "html", edition)
-    site_url = args.site_url or "http://127.0.0.1:8000/"
     if not args.page and re.match(r"^https?://(127\.0\.0\.1|localhost)[:/]", site_url):
         print(f"The notebook downloads install the package from {site_url} (a local server such as make serve). "
               "For a published site, build with SITE_URL=<its address> (make) or --site-url.")

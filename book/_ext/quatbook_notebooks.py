@@ -49,11 +49,15 @@ from urllib.parse import urljoin
 
 import nbformat
 from docutils import nodes
+from sphinx.locale import get_translation
 from sphinx.util import logging
 from sphinx_proof import nodes as proof_nodes
 from sphinx_tojupyter.writers.translate_all import JupyterTranslator
 
 logger = logging.getLogger(__name__)
+#: the names of theorems, proofs and solutions as sphinx-proof and sphinx-exercise translate them on the page
+_proof = get_translation("proof")
+_exercise = get_translation("exercise")
 
 #: The site's address when none is given: ``make serve``'s.
 DEFAULT_SITE_URL = "http://127.0.0.1:8000/"
@@ -243,13 +247,13 @@ class NotebookTranslator(JupyterTranslator):
     def _visit_proof_type(self, node):
         realtype = node.get("realtype", "") or node.tagname.replace("_node", "")
         number = self._number(node, node.get("countertype", realtype))
-        self._header(f"{realtype.title()} {number}".strip(), self._title_markdown(node))
+        self._header(f"{_proof(realtype.title())} {number}".strip(), self._title_markdown(node))
 
     def _depart_block(self, node):
         self.add_markdown_cell()
 
     def visit_unenumerable_node(self, node):
-        realtype = (node.get("realtype", "") or node.get("type", "")).title()
+        realtype = _proof((node.get("realtype", "") or node.get("type", "")).title())
         title = self._title_markdown(node)
         self._header(realtype, "" if title == realtype else title)
 
@@ -290,7 +294,7 @@ class NotebookTranslator(JupyterTranslator):
 
     def visit_solution_node(self, node):
         self.add_markdown_cell()
-        self.output.cells.append(rung_heading(_plain_title(self._title_markdown(node)) or "Solution",
+        self.output.cells.append(rung_heading(_plain_title(self._title_markdown(node)) or _exercise("Solution"),
                                               SOLUTION_TAG))
         self.solution_starts.append(len(self.output.cells))
 
@@ -498,16 +502,35 @@ def chapter_extras(modules, extras, distributions=None):
     return sorted(chosen, key=EXTRAS_ORDER.index) or ["notebooks"]
 
 
-def install_cell(site_url, wheel, extras):
-    """The first cell of every download: install quatbook from the site that served the notebook."""
+#: the first cell's comment, per edition
+INSTALL_COMMENT = {
+    "en": ("# Run this cell first: it installs the book's package (the checkers of the exercises) and the\n"
+           "# libraries this chapter uses, from the course site this notebook comes from. In a clone of the\n"
+           "# book's repository, `pip install -e \".[notebooks,practice]\"` instead.\n"),
+    "cs": ("# Spusťte nejprve tuto buňku: nainstaluje balíček knihy (kontroly cvičení) a knihovny, které\n"
+           "# tato kapitola používá, ze stránek kurzu, odkud tento sešit pochází. V klonu repozitáře knihy\n"
+           "# místo toho `pip install -e \".[notebooks,practice]\"`. Kontroly odpovídají česky.\n"),
+}
+
+
+def install_cell(site_url, wheel, extras, language="en"):
+    """The first cell of every download: install quatbook from the site that served the notebook.
+
+    In an edition other than the English one, the cell also sets the package's language, so that the
+    checkers answer in it.
+
+    >>> print(install_cell("https://c.example/cs/", "quatbook-0.1.0-py3-none-any.whl", ["notebooks"], "cs").source)
+    ... # doctest: +ELLIPSIS
+    # Spusťte nejprve ...
+    %pip install --quiet "quatbook[notebooks] @ https://c.example/cs/wheels/quatbook-0.1.0-py3-none-any.whl"
+    import quatbook.i18n
+    quatbook.i18n.set_language("cs")
+    """
     url = urljoin(site_url, f"{WHEELS}/{wheel}")
     spec = f"quatbook[{','.join(extras)}] @ {url}"
-    source = (
-        "# Run this cell first: it installs the book's package (the checkers of the exercises) and the\n"
-        "# libraries this chapter uses, from the course site this notebook comes from. In a clone of the\n"
-        "# book's repository, `pip install -e \".[notebooks,practice]\"` instead.\n"
-        f'%pip install --quiet "{spec}"'
-    )
+    source = INSTALL_COMMENT[language] + f'%pip install --quiet "{spec}"'
+    if language != "en":
+        source += f'\nimport quatbook.i18n\nquatbook.i18n.set_language("{language}")'
     return nbformat.v4.new_code_cell(source, metadata={"tags": ["install"]})
 
 
@@ -567,7 +590,7 @@ def page_notebook(app, pagename, source_path, wheel):
     pyproject = Path(app.confdir) / "pyproject.toml"
     extras = chapter_extras(imported_modules(code), extra_requirements(pyproject)) if wheel else []
     if wheel is not None:
-        notebook.cells.insert(0, install_cell(site_url, wheel.name, extras))
+        notebook.cells.insert(0, install_cell(site_url, wheel.name, extras, app.config.language or "en"))
     notebook.metadata = {
         "kernelspec": dict(KERNELSPEC),
         "language_info": {"name": "python"},
@@ -577,6 +600,7 @@ def page_notebook(app, pagename, source_path, wheel):
             "site_url": site_url,
             "extras": extras,
             "edition": "student" if app.config.hide_solutions else "full",
+            "language": app.config.language or "en",
         },
     }
     notebook.nbformat, notebook.nbformat_minor = 4, 5

@@ -11,6 +11,12 @@
 - The footer of every page says which book it is: the package version, the commit and the build date
   (``stamp_build``), and links the index and the changelog; ``quatbook-build.json`` at the site's root
   records the same, and the repository address the build was given.
+- The Czech edition (``language: cs``, built from ``locale/cs``) is complete or does not build: a paragraph,
+  title or caption that the catalogues do not translate (a new or changed English sentence, or a fuzzy entry,
+  which Sphinx does not use) is a warning naming the page and the line, so the strict build fails
+  (``fail_on_untranslated``). An entry translated by itself (a name such as "SLERP") counts as translated.
+- Every page has a language switch to the same page in the other edition (``quatbook-language.html``): the
+  English site is the root, the Czech edition lives in ``cs/``. ``language_switch`` gives the link.
 - The repository buttons (edit this page, open an issue, the repository) appear only when the build is
   given the repository's address (``quatbook_repo_url``: ``make book REPO_URL=...``); without one no page
   links to a repository.
@@ -28,6 +34,9 @@ from html import escape
 from pathlib import Path
 
 from quatbook_notebooks import is_notebook
+from sphinx.util import logging
+
+logger = logging.getLogger(__name__)
 
 
 def add_notebook_download(app, pagename, templatename, context, doctree):
@@ -57,6 +66,117 @@ def drop_fontawesome_script(app, exception):
         text = page.read_text(encoding="utf-8")
         if "fontawesome.js" in text:
             page.write_text(FONTAWESOME_SCRIPT.sub("", text), encoding="utf-8")
+
+
+#: the editions: the English one at the site's root, each other one in a folder named by its language
+EDITIONS = ("en", "cs")
+EDITION_NAMES = {"en": "English", "cs": "Česky"}
+
+
+def language_switch(language: str, pagename: str) -> list[dict[str, str]]:
+    """The links from page ``pagename`` of edition ``language`` to the same page in the other editions.
+
+    Each link is relative to the page (``href``), with the edition's own name for it (``name``).
+
+    >>> language_switch("en", "book/euler")
+    [{'language': 'cs', 'name': 'Česky', 'href': '../cs/book/euler.html'}]
+    >>> language_switch("cs", "genindex")
+    [{'language': 'en', 'name': 'English', 'href': '../genindex.html'}]
+    """
+    if language not in EDITIONS:
+        raise ValueError(f"Expected language to be one of {EDITIONS}, got {language!r}.")
+    depth = pagename.count("/") + (0 if language == "en" else 1)
+    to_site = "../" * depth
+    links = []
+    for other in EDITIONS:
+        if other == language:
+            continue
+        folder = "" if other == "en" else f"{other}/"
+        links.append({"language": other, "name": EDITION_NAMES[other], "href": f"{to_site}{folder}{pagename}.html"})
+    return links
+
+
+def add_language_switch(app, pagename, templatename, context, doctree):
+    context["quatbook_language_switch"] = language_switch(app.config.language or "en", pagename)
+
+
+CHOOSER = """<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>{title} · {title_cs}</title>
+<link rel="icon" href="_static/favicon.svg" type="image/svg+xml">
+<link rel="alternate" hreflang="en" href="{root}.html">
+<link rel="alternate" hreflang="cs" href="cs/{root}.html">
+<style>
+  body {{ font-family: system-ui, sans-serif; margin: 0; color: #222; background: #fff; }}
+  main {{ max-width: 40rem; margin: 0 auto; padding: 3rem 1.25rem; }}
+  h1 {{ font-size: 1.6rem; margin: 0 0 0.25rem; }}
+  p.cs-title {{ font-size: 1.25rem; margin: 0 0 2rem; color: #333; }}
+  ul {{ list-style: none; padding: 0; display: flex; flex-wrap: wrap; gap: 1rem; }}
+  a.edition {{ display: block; min-width: 15rem; padding: 1rem 1.25rem; border: 2px solid #0a58ca;
+              border-radius: 0.5rem; color: #0a3d8f; text-decoration: none; }}
+  a.edition:hover, a.edition:focus {{ background: #eef4ff; }}
+  a.edition strong {{ display: block; font-size: 1.15rem; }}
+</style>
+</head>
+<body>
+<main>
+<h1>{title}</h1>
+<p class="cs-title" lang="cs">{title_cs}</p>
+<ul>
+<li><a class="edition" href="{root}.html" hreflang="en"><strong>English</strong>
+  The book in English</a></li>
+<li lang="cs"><a class="edition" href="cs/{root}.html" hreflang="cs"><strong>Česky</strong>
+  Kniha v češtině</a></li>
+</ul>
+</main>
+</body>
+</html>
+"""
+
+#: the book's title in the Czech edition (the lecture's own)
+TITLE_CS = "Rotace ve 3D a kvaterniony"
+
+
+def write_edition_chooser(app, exception):
+    """The site's root page (the English build's ``index.html``): the reader chooses an edition."""
+    if exception is not None or app.builder.name != "html" or (app.config.language or "en") != "en":
+        return
+    root = app.config.root_doc
+    page = CHOOSER.format(title=escape(app.config.project), title_cs=TITLE_CS, root=root)
+    Path(app.outdir, "index.html").write_text(page, encoding="utf-8")
+
+
+def _identical_entries(app, docname) -> set[str]:
+    """The msgids of ``docname``'s catalogue whose translation is the English itself (names, formulas)."""
+    cache = app.env.__dict__.setdefault("_quatbook_identical", {})
+    if docname not in cache:
+        from babel.messages.pofile import read_po
+
+        found = set()
+        for locale_dir in app.config.locale_dirs:
+            po = Path(app.srcdir, locale_dir, app.config.language, "LC_MESSAGES", f"{docname}.po")
+            if po.is_file():
+                with po.open("rb") as handle:
+                    found |= {m.id for m in read_po(handle) if m.id and m.string == m.id and not m.fuzzy}
+        cache[docname] = found
+    return cache[docname]
+
+
+def fail_on_untranslated(app, doctree, docname):
+    """A warning for every node of a translated edition that its catalogue left in English."""
+    if (app.config.language or "en") == "en" or not app.config.translation_progress_classes:
+        return
+    from sphinx.util.nodes import extract_messages
+
+    identical = _identical_entries(app, docname)
+    for node, message in extract_messages(doctree):
+        if "untranslated" in node.get("classes", []) and message not in identical:
+            short = message if len(message) < 70 else message[:67] + "..."
+            logger.warning(f"not translated into {app.config.language!r} (a new or changed English text, or a "
+                           f"fuzzy entry: run `make catalogues` and translate it): {short!r}", location=node)
 
 
 def set_repository_buttons(app, config):
@@ -93,7 +213,16 @@ def build_info(root: Path, now: datetime.datetime | None = None) -> dict[str, st
     return {"version": version, "commit": commit, "modified": "yes" if modified else "", "date": now.strftime("%Y-%m-%d")}
 
 
-def build_line(info: dict[str, str], repo_url: str, to_root: str) -> str:
+#: the footer's words in each edition
+BUILD_WORDS = {
+    "en": {"Version": "Version", "commit": "commit", "with local changes": "with local changes", "built": "built",
+           "Index": "Index", "Changelog": "Changelog"},
+    "cs": {"Version": "Verze", "commit": "commit", "with local changes": "s místními změnami", "built": "sestaveno",
+           "Index": "Rejstřík", "Changelog": "Seznam změn"},
+}
+
+
+def build_line(info: dict[str, str], repo_url: str, to_root: str, language: str = "en") -> str:
     """The footer's line: ``Version 0.1.0 · commit 1a2b3c4 · built 2026-12-15 · Index · Changelog``.
 
     The commit links to the repository (``repo_url``) unless the tree had local changes; ``to_root`` is the
@@ -105,16 +234,17 @@ def build_line(info: dict[str, str], repo_url: str, to_root: str) -> str:
      <time datetime="2026-12-15">2026-12-15</time> · <a href="../genindex.html">Index</a>
      · <a href="../book/changelog.html">Changelog</a>'
     """
-    parts = [f"Version {escape(info['version'])}"] if info["version"] else []
+    words = BUILD_WORDS[language]
+    parts = [f"{words['Version']} {escape(info['version'])}"] if info["version"] else []
     if info["commit"]:
         short = escape(info["commit"][:7])
         code = f'<code data-commit="{escape(info["commit"])}">{short}</code>'
         if repo_url and not info["modified"]:
             code = f'<a href="{escape(repo_url)}/commit/{escape(info["commit"])}">{code}</a>'
-        parts.append(f"commit {code}" + (" with local changes" if info["modified"] else ""))
-    parts.append(f'built <time datetime="{info["date"]}">{info["date"]}</time>')
-    parts.append(f'<a href="{to_root}genindex.html">Index</a>')
-    parts.append(f'<a href="{to_root}book/changelog.html">Changelog</a>')
+        parts.append(f"{words['commit']} {code}" + (f" {words['with local changes']}" if info["modified"] else ""))
+    parts.append(f'{words["built"]} <time datetime="{info["date"]}">{info["date"]}</time>')
+    parts.append(f'<a href="{to_root}genindex.html">{words["Index"]}</a>')
+    parts.append(f'<a href="{to_root}book/changelog.html">{words["Changelog"]}</a>')
     return " · ".join(parts)
 
 
@@ -131,13 +261,13 @@ def stamp_build(app, exception):
     (outdir / "quatbook-build.json").write_text(json.dumps(record, indent=1) + "\n", encoding="utf-8")
     for page in outdir.rglob("*.html"):
         rel = page.relative_to(outdir)
-        if rel.parts[0] in ("_static", "_sources", "_images"):
-            continue
+        if rel.parts[0] in ("_static", "_sources", "_images", *EDITIONS):
+            continue  # (another edition's pages are stamped by its own build)
         text = page.read_text(encoding="utf-8")
         if 'class="quatbook-build"' not in text:
             continue
         to_root = "../" * (len(rel.parts) - 1)
-        line = build_line(info, app.config.quatbook_repo_url.rstrip("/"), to_root)
+        line = build_line(info, app.config.quatbook_repo_url.rstrip("/"), to_root, app.config.language or "en")
         page.write_text(BUILD_LINE.sub(f'<p class="quatbook-build">{line}</p>', text), encoding="utf-8")
 
 
@@ -163,7 +293,10 @@ def setup(app):
     app.setup_extension("quatbook_notebooks")
     app.add_config_value("quatbook_repo_url", "", "html")
     app.connect("config-inited", set_repository_buttons)
+    app.connect("html-page-context", add_language_switch)
+    app.connect("doctree-resolved", fail_on_untranslated)
     app.connect("build-finished", stamp_build)
+    app.connect("build-finished", write_edition_chooser, priority=400)  # before sphinx-external-toc's redirect
     app.connect("html-page-context", add_notebook_download, priority=400)
     app.connect("html-page-context", fix_citation_roles, priority=900)
     app.connect("build-finished", drop_fontawesome_script)
