@@ -135,6 +135,18 @@ def reap_readers() -> None:
         child.join(5)
 
 
+#: what _config.yml says in English and an edition says in its own language
+EDITION_TEXT = {
+    "cs": {
+        "project": "Rotace ve 3D a kvaterniony",
+        "html_title": "Rotace ve 3D a kvaterniony",
+        "author": "Autoři knihy quatbook podle přednášky Zbyňka Šíra (MÚ UK)",
+        "html_theme_options.extra_footer": "Text CC BY-SA 4.0, kód MIT. Každou větu této knihy ověřuje sympy "
+                                           "při každém sestavení.",
+    },
+}
+
+
 def default_jobs() -> int:
     """One Sphinx reading process per CPU this process may run on."""
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
@@ -226,6 +238,8 @@ def main(argv: list[str] | None = None) -> int:
         # its own build directory: myst-nb keeps its cache and executed notebooks beside the output
         out = site / args.language
         overrides["language"] = args.language
+        for name, value in EDITION_TEXT[args.language].items():
+            overrides[name] = value
         overrides["translation_progress_classes"] = True  # quatbook_site fails the build on an untranslated one
         os.environ["QUATBOOK_LANGUAGE"] = args.language
     # quaternionic's numba cache: one per build directory, so that two builds at once cannot corrupt it

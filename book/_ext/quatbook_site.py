@@ -15,6 +15,12 @@
   title or caption that the catalogues do not translate (a new or changed English sentence, or a fuzzy entry,
   which Sphinx does not use) is a warning naming the page and the line, so the strict build fails
   (``fail_on_untranslated``). An entry translated by itself (a name such as "SLERP") counts as translated.
+- What a code cell prints is not in the catalogues (``OutputsAreNotTranslated``): the package writes it in the
+  edition's language itself (the ledger's checks, the checkers' answers: ``quatbook.i18n``), so the Czech
+  edition's kernels print Czech.
+- The Czech edition's search (``SearchCzech``): Sphinx has no Czech search language and would stem Czech
+  words with the English stemmer; Czech words are indexed unstemmed, without Czech stop words, and the
+  search page's partial matching finds the declined forms ("kvaternion" finds "kvaternionu").
 - Every page has a language switch to the same page in the other edition (``quatbook-language.html``): the
   English site is the root, the Czech edition lives in ``cs/``. ``language_switch`` gives the link.
 - The repository buttons (edit this page, open an issue, the repository) appear only when the build is
@@ -34,6 +40,9 @@ from html import escape
 from pathlib import Path
 
 from quatbook_notebooks import is_notebook
+from docutils import nodes
+from sphinx.search import SearchLanguage, languages as search_languages
+from sphinx.transforms import SphinxTransform
 from sphinx.util import logging
 
 logger = logging.getLogger(__name__)
@@ -66,6 +75,42 @@ def drop_fontawesome_script(app, exception):
         text = page.read_text(encoding="utf-8")
         if "fontawesome.js" in text:
             page.write_text(FONTAWESOME_SCRIPT.sub("", text), encoding="utf-8")
+
+
+class SearchCzech(SearchLanguage):
+    """Sphinx's search for Czech text: words unstemmed, the commonest function words left out."""
+
+    lang = "cs"
+    language_name = "Czech"
+    js_stemmer_rawcode = None
+    js_stemmer_code = """
+var Stemmer = function() {
+  /* Czech words are indexed unstemmed (quatbook_site.SearchCzech) */
+  this.stemWord = function(word) { return word; };
+};
+"""
+    stopwords = set("""
+a aby ale ani asi až by být co či další do i jak jako je jeho její jejich jen jenž ještě již jsme jsou
+jste k ke kde kdy když která které který kterou mezi mi může na nad ne nebo než není ni o od on ona oni
+ono po pod podle pokud pro proto protože před při s se si své svůj ta tak také tam tato te ten tento
+tedy tím to tom tomto toto tu tuto tyto u už v ve více však z za ze že
+""".split())
+
+    def stem(self, word: str) -> str:
+        return word.lower()
+
+
+class OutputsAreNotTranslated(SphinxTransform):
+    """Mark every text of a code cell's output untranslatable, before Sphinx's Locale transform (20) and
+    before the gettext builder extracts the messages."""
+
+    default_priority = 10
+
+    def apply(self, **kwargs):
+        for container in self.document.findall(nodes.container):
+            if container.get("nb_element") == "cell_code_output" or "cell_output" in container["classes"]:
+                for node in container.findall(nodes.TextElement):
+                    node["translatable"] = False
 
 
 #: the editions: the English one at the site's root, each other one in a folder named by its language
@@ -293,6 +338,8 @@ def setup(app):
     app.setup_extension("quatbook_notebooks")
     app.add_config_value("quatbook_repo_url", "", "html")
     app.connect("config-inited", set_repository_buttons)
+    search_languages.setdefault("cs", SearchCzech)
+    app.add_transform(OutputsAreNotTranslated)
     app.connect("html-page-context", add_language_switch)
     app.connect("doctree-resolved", fail_on_untranslated)
     app.connect("build-finished", stamp_build)

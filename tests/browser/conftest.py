@@ -52,8 +52,8 @@ def site_pages() -> list[str]:
     pages = []
     for path in sorted(SITE.rglob("*.html")):
         rel = path.relative_to(SITE).as_posix()
-        if rel.startswith(("_static/", "_sources/", "_images/")):
-            continue
+        if set(Path(rel).parts[:2]) & {"_static", "_sources", "_images"}:
+            continue  # (also the Czech edition's, under cs/)
         if path.stat().st_size < 600 and "http-equiv" in path.read_text(errors="replace"):
             continue  # a redirect stub (index.html written by sphinx-external-toc)
         pages.append(rel)
