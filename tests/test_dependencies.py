@@ -40,6 +40,7 @@ NOT_IMPORTED = {
     "jupyterlab": ("Makefile", r"\$\(BIN\)/jupyter lab "),
     "jupyterlab-myst": ("tests/test_lab.py", r"jupyterlab-myst"),
     "pytest-xdist": ("tests/browser/conftest.py", r"pytest\.mark\.xdist_group\("),  # its marker (-n, --dist)
+    "sphinx-intl": ("tools/catalogues.py", r'"-m", "sphinx_intl", "update"'),
 }
 
 #: Distribution names whose import name differs (the rest: lower case, '-' as '_').
