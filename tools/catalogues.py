@@ -105,6 +105,9 @@ def problems(po: Path, fields_kept: bool = False) -> list[str]:
         english = message.id if isinstance(message.id, str) else message.id[0]
         czech = message.string if isinstance(message.string, str) else (message.string or [""])[0]
         short = english if len(english) < 60 else english[:57] + "..."
+        if len(re.findall(r"(?<!\\)\$", english)) % 2:
+            found.append(f"{where}:{line}: the English has an unpaired $: its page splits a formula (a line "
+                         f"inside it that starts with '+ ' or '- ' becomes a list item): {short!r}")
         if not czech:
             found.append(f"{where}:{line}: untranslated: {short!r}")
             continue

@@ -100,6 +100,24 @@ tedy tím to tom tomto toto tu tuto tyto u už v ve více však z za ze že
         return word.lower()
 
 
+class ExerciseTitlesAreTranslated(SphinxTransform):
+    """Give each exercise's title ("Warm-up · fresh numbers", the directive's argument) a source, so that the
+    gettext builder extracts it and the Locale transform translates it: sphinx-exercise builds the node
+    without one, and Sphinx leaves a text element without a source out of the catalogues."""
+
+    default_priority = 10
+
+    def apply(self, **kwargs):
+        from sphinx_exercise.nodes import exercise_subtitle
+
+        for subtitle in self.document.findall(exercise_subtitle):
+            if not subtitle.source:
+                holder = subtitle.parent.parent if subtitle.parent is not None else None
+                subtitle.source = self.document["source"]
+                subtitle.line = getattr(holder, "line", None) or 1
+                subtitle.rawsource = subtitle.rawsource or subtitle.astext()
+
+
 class OutputsAreNotTranslated(SphinxTransform):
     """Mark every text of a code cell's output untranslatable, before Sphinx's Locale transform (20) and
     before the gettext builder extracts the messages."""
@@ -340,6 +358,7 @@ def setup(app):
     app.connect("config-inited", set_repository_buttons)
     search_languages.setdefault("cs", SearchCzech)
     app.add_transform(OutputsAreNotTranslated)
+    app.add_transform(ExerciseTitlesAreTranslated)
     app.connect("html-page-context", add_language_switch)
     app.connect("doctree-resolved", fail_on_untranslated)
     app.connect("build-finished", stamp_build)

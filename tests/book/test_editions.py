@@ -76,6 +76,8 @@ FAULTS = {
     "reference": ({"As in {prf:ref}`thm-rodrigues`.": "Jako ve {prf:ref}`thm-euler-rotation`."}, (),
                   "changes the formulas, references or links"),
     "link": ({"Read [the API](api.md).": "Čtěte [API](glossary.md)."}, (), "changes the formulas, references"),
+    "split formula": ({r"s_2\mathbf v_1)$ ({prf:ref}`prop-product-components`).":
+                       r"s_2\mathbf v_1)$ ({prf:ref}`prop-product-components`)."}, (), "unpaired $"),
 }
 
 
