@@ -41,6 +41,7 @@ from quatbook.proofs import (  # noqa: F401  (registers the claims)
 )
 from quatbook.proofs._render import render_claim, render_errata, render_twin
 from quatbook.proofs.errata import errata
+from quatbook.proofs._text import _, tr
 
 __all__ = [
     "METHODS", "Claim", "ClaimFailed", "ClaimResult", "Step", "Twin", "Word", "chain",
@@ -147,22 +148,16 @@ def show(label):
     """
     result = run(label)
     if result.notation:
-        raise ClaimFailed(
-            f"Claim {label!r}: a displayed formula is not the checked object: "
-            + "; ".join(result.notation)
-        )
+        raise ClaimFailed(_("Claim {label!r}: a displayed formula is not the checked object: {problems}").format(
+            label=label, problems="; ".join(result.notation)))
     if not result.verified:
         bad = result.first_failure()
         k = result.steps.index(bad) + 1
-        raise ClaimFailed(
-            f"Claim {label!r} failed at step {k} ({bad.step.method}): residual "
-            f"{bad.residual}"
-        )
+        raise ClaimFailed(_("Claim {label!r} failed at step {k} ({method}): residual {residual}").format(
+            label=label, k=k, method=bad.step.method, residual=bad.residual))
     if not result.twin_rejected:
-        raise ClaimFailed(
-            f"The negative twin of {label!r} ({result.claim.twin.description}) was "
-            f"accepted: the check cannot fail."
-        )
+        raise ClaimFailed(_("The negative twin of {label!r} ({description}) was accepted: the check cannot "
+                            "fail.").format(label=label, description=tr(result.claim.twin.description)))
     return render_claim(result)
 
 
@@ -178,10 +173,8 @@ def show_twin(label):
     """
     result = run(label)
     if not result.twin_rejected:
-        raise ClaimFailed(
-            f"The negative twin of {label!r} ({result.claim.twin.description}) was "
-            f"accepted: the check cannot fail."
-        )
+        raise ClaimFailed(_("The negative twin of {label!r} ({description}) was accepted: the check cannot "
+                            "fail.").format(label=label, description=tr(result.claim.twin.description)))
     return render_twin(result)
 
 

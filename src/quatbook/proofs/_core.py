@@ -58,6 +58,8 @@ from typing import Any, Callable
 
 import sympy as sp
 
+from quatbook.proofs._text import N_, Message
+
 METHODS = ("expand", "trig substitution", "Groebner", "trigsimp", "nonzero", "rewriting",
            "inequality", "sum of squares", "prose")
 
@@ -610,8 +612,8 @@ def _run_procedure(step: Step) -> StepResult:
     if step.method == "rewriting":
         rule = _rewrites(step.lhs, step.rhs, step.rules)
         if rule is None:
-            return StepResult(step, False, f"no single relation rewrites {step.lhs.plain()} "
-                                           f"into {step.rhs.plain()}")
+            return StepResult(step, False, Message(N_("no single relation rewrites {lhs} into {rhs}"),
+                                                   lhs=step.lhs.plain(), rhs=step.rhs.plain()))
         return StepResult(step, True, 0, note=f"{rule[0].plain()} = {rule[1].plain()}")
     lhs, rhs = step.lhs, step.rhs
     if step.subs:
@@ -619,7 +621,8 @@ def _run_procedure(step: Step) -> StepResult:
     if _is_matrix(lhs) or _is_matrix(rhs):
         lhs, rhs = sp.Matrix(lhs), sp.Matrix(rhs)
         if lhs.shape != rhs.shape:
-            return StepResult(step, False, f"shapes {lhs.shape} and {rhs.shape} differ")
+            return StepResult(step, False, Message(N_("shapes {lhs} and {rhs} differ"), lhs=lhs.shape,
+                                                   rhs=rhs.shape))
         residual = sp.Matrix(lhs.shape[0], lhs.shape[1],
                              [_scalar_residual(a, b, step) for a, b in zip(lhs, rhs)])
         zero = all(e == 0 for e in residual)

@@ -34,6 +34,7 @@ import re
 import sympy as sp
 
 from quatbook.proofs._core import ClaimResult, StepResult, Word
+from quatbook.proofs._text import _, kind_name, method_name, ngettext, tr
 
 MAX_RESIDUAL_CHARS = 600
 MAX_LISTED_HYPOTHESES = 3
@@ -186,9 +187,10 @@ def _formal_links(claim) -> list:
 
 
 def _residual_tex(result: StepResult) -> str:
-    tex = result.residual_latex()
+    # a residual in words (a Message of the checker) is shown in the language in use
+    tex = r"\text{" + tr(result.residual) + "}" if isinstance(result.residual, str) else result.residual_latex()
     if len(tex) > MAX_RESIDUAL_CHARS:
-        tex = r"\text{(" + str(len(tex)) + r" characters of LaTeX; first nonzero entry)}\ "
+        tex = _text(_("({count} characters of LaTeX; first nonzero entry)").format(count=len(tex))) + r"\ "
         res = result.residual
         if isinstance(res, sp.MatrixBase):
             first = next(e for e in res if e != 0)
@@ -285,31 +287,32 @@ def _note_tex(note: str) -> str:
     if words:
         a, b = (Word(-1 if sg else 1, "" if w == "1" else w)
                 for sg, w in (words.group(1, 2), words.group(3, 4)))
-        return f"by ${a.latex()} = {b.latex()}$"
-    return "by " + note.replace("$", r"\$")
+        return _("by {relation}").format(relation=f"${a.latex()} = {b.latex()}$")
+    return _("by {relation}").format(relation=note.replace("$", r"\$"))
 
 
 def _reason_with_note(r) -> str:
-    reason = r.step.reason or ""
+    reason = tr(r.step.reason)
     if r.note and r.step.method not in ("prose", "inequality", "sum of squares"):
         reason = (reason + ", " if reason else "") + _note_tex(r.note)
     return reason
 
 
-def _step_rows(results, mark_ok=r"\checkmark", mark_bad=r"\text{✗}",
-               mark_argued=r"\text{(argued in prose)}"):
+def _step_rows(results, mark_ok=r"\checkmark", mark_bad=r"\text{✗}", mark_argued=None):
+    if mark_argued is None:
+        mark_argued = _text("(" + _("argued in prose") + ")")
     rows = []
     previous_rhs = object()
     for r in results:
         s = r.step
         status = step_status(r)
         reason = _reason_with_note(r)
-        method = "argued in prose" if status == "argued" else s.method
+        method = _("argued in prose") if status == "argued" else method_name(s.method)
         why_tex = (_prose_tex(reason) + r"\ " if reason else "") + _text(f"[{method}]")
         if len(s.hypotheses) > MAX_LISTED_HYPOTHESES:
-            why_tex += r"\ " + _text(f"(modulo the {len(s.hypotheses)} generators of the ideal)")
+            why_tex += r"\ " + _text(_modulo(len(s.hypotheses)))
         elif s.hypotheses:
-            why_tex += r"\ \text{given}\ " + ",\\ ".join(_hypothesis_tex(h) for h in s.hypotheses)
+            why_tex += r"\ " + _text(_("given")) + r"\ " + ",\\ ".join(_hypothesis_tex(h) for h in s.hypotheses)
         mark = {"verified": mark_ok, "argued": mark_argued}.get(status, mark_bad)
         special = None if s.latex is not None else _special_pieces(s, r)
         if special is not None:
@@ -324,7 +327,7 @@ def _step_rows(results, mark_ok=r"\checkmark", mark_bad=r"\text{✗}",
             rows.append(f"&{_side_tex(s, 'lhs')} \\\\ &{_relation(s)} {_side_tex(s, 'rhs')} "
                         f"&& {mark}\\ {why_tex}")
         if status == "failed":
-            rows.append(r"&\quad \text{residual: } " + _residual_tex(r) + " &&")
+            rows.append(r"&\quad " + _text(_("residual: ")) + " " + _residual_tex(r) + " &&")
         previous_rhs = s.rhs
     return rows
 
@@ -602,14 +605,15 @@ def _sr(text: str) -> str:
     return f'<span style="{SCREEN_READER_ONLY}">{_esc(text)}</span>'
 
 
-def _mark_html(status, bad_word: str = "failed") -> str:
+def _mark_html(status, bad_word: str | None = None) -> str:
     """The mark of a step: ✓ (and "verified" for screen readers), ✎ argued in prose, ✗ and a word."""
     if status is True or status == "verified":
         return (f'<span aria-hidden="true" class="quatbook-mark" style="color:{OK_COLOUR};'
-                f'font-weight:700">✓</span>{_sr("verified")}')
+                'font-weight:700">✓</span>' + _sr(_("verified")))
     if status == "argued":
         return ('<span aria-hidden="true" class="quatbook-mark">✎</span> '
-                '<em class="quatbook-argued">argued in prose</em>')
+                '<em class="quatbook-argued">' + _esc(_("argued in prose")) + "</em>")
+    bad_word = _("failed") if bad_word is None else bad_word
     return (f'<span aria-hidden="true" class="quatbook-mark" style="color:{BAD_COLOUR};'
             f'font-weight:700">✗</span> <strong style="color:{BAD_COLOUR}">{_esc(bad_word)}</strong>')
 
@@ -628,16 +632,21 @@ def _step_pieces(s, continues: bool, result=None) -> list:
     return right if continues else split_relations(lhs) + right
 
 
+def _modulo(n: int) -> str:
+    return ngettext("(modulo the {n} generator of the ideal)", "(modulo the {n} generators of the ideal)",
+                    n).format(n=n)
+
+
 def _hypotheses_html(s) -> str:
     if len(s.hypotheses) > MAX_LISTED_HYPOTHESES:
-        return _esc(f" (modulo the {len(s.hypotheses)} generators of the ideal)")
+        return _esc(" " + _modulo(len(s.hypotheses)))
     if s.hypotheses:
-        return (' given<div class="quatbook-hypotheses">'
+        return (" " + _esc(_("given")) + '<div class="quatbook-hypotheses">'
                 + _math_lines(_wrap(_hypothesis_tex(h) for h in s.hypotheses)) + "</div>")
     return ""
 
 
-def _step_rows_html(results, bad_word="failed") -> list:
+def _step_rows_html(results, bad_word=None) -> list:
     rows = []
     previous_rhs = object()
     for k, r in enumerate(results, 1):
@@ -647,10 +656,11 @@ def _step_rows_html(results, bad_word="failed") -> list:
             s.lhs is previous_rhs or (isinstance(s.lhs, Word) and s.lhs == previous_rhs))
         formula = _math_lines(_wrap(_step_pieces(s, continues, r)))
         if status == "failed":
-            formula += ('<div class="quatbook-residual-head"><strong>residual</strong> (left side '
-                        "minus right side, reduced):</div>" + _residual_html(_residual_tex(r)))
+            formula += ('<div class="quatbook-residual-head"><strong>' + _esc(_("residual")) + "</strong> "
+                        + _esc(_("(left side minus right side, reduced):")) + "</div>"
+                        + _residual_html(_residual_tex(r)))
         method = "" if status == "argued" else (
-            f'{_sr(" by ")}<span class="quatbook-method">{_esc(s.method)}</span>')
+            _sr(" " + _("by") + " ") + f'<span class="quatbook-method">{_esc(method_name(s.method))}</span>')
         check = f'<div class="quatbook-check">{_mark_html(status, bad_word)}{method}</div>'
         reason = _prose_html(_reason_with_note(r)) + _hypotheses_html(s)
         row_class = {"failed": "quatbook-row-failed", "argued": "quatbook-row-argued"}.get(status)
@@ -670,7 +680,7 @@ def _step_rows_html(results, bad_word="failed") -> list:
 def _steps_table(rows, caption: str) -> str:
     """The table of steps; ``caption`` is HTML (its math typeset, for screen readers too)."""
     head = "".join(f'<th scope="col" style="{CELL}">{_esc(h)}</th>'
-                   for h in ("Step", "Formula", "Check and reason"))
+                   for h in (_("Step"), _("Formula"), _("Check and reason")))
     return (
         '<table class="quatbook-steps" style="width:100%;table-layout:fixed;border-collapse:collapse">'
         f'<caption style="{SCREEN_READER_ONLY}">{caption}</caption>'
@@ -697,9 +707,9 @@ def _argued_line(claim) -> str:
     if not argued:
         return ""
     items = "".join(
-        '<li><span aria-hidden="true" class="quatbook-mark">✎</span>' + _sr("argued in prose")
-        + f" {_prose_html('$' + f + '$')}: {_prose_html(why)}</li>" for f, why in argued)
-    return ('<p class="quatbook-ledger-foot">Argued in prose, not checked:</p>'
+        '<li><span aria-hidden="true" class="quatbook-mark">✎</span>' + _sr(_("argued in prose"))
+        + f" {_prose_html('$' + f + '$')}: {_prose_html(tr(why))}</li>" for f, why in argued)
+    return ('<p class="quatbook-ledger-foot">' + _esc(_("Argued in prose, not checked:")) + "</p>"
             f'<ul class="quatbook-argued">{items}</ul>')
 
 
@@ -709,8 +719,9 @@ def _kinds_line(claim) -> str:
     kinds = tuple(getattr(claim, "kinds", ()) or ())
     if len(kinds) < 2:
         return ""
-    return ('<p class="quatbook-ledger-foot">Kinds of check among the steps: '
-            + ", ".join(_esc(k) for k in kinds) + ".</p>")
+    return ('<p class="quatbook-ledger-foot">'
+            + _esc(_("Kinds of check among the steps: {kinds}.").format(kinds=", ".join(map(kind_name, kinds))))
+            + "</p>")
 
 
 def _command(text: str) -> str:
@@ -731,8 +742,10 @@ def _steps_count(results) -> str:
     n = len(results)
     argued = sum(step_status(r) == "argued" for r in results)
     if not argued:
-        return f"{n} step{'s' if n != 1 else ''}"
-    return f"{n - argued} of {n} steps checked, {argued} argued in prose"
+        return ngettext("{n} step", "{n} steps", n).format(n=n)
+    return ngettext("{checked} of {n} steps checked, {argued} argued in prose",
+                    "{checked} of {n} steps checked, {argued} argued in prose", n).format(
+        checked=n - argued, n=n, argued=argued)
 
 
 def _badge_mark(results, argued=False) -> str:
@@ -741,7 +754,7 @@ def _badge_mark(results, argued=False) -> str:
         return _mark_html("failed")
     if "argued" in statuses or argued:
         return ('<span aria-hidden="true" class="quatbook-mark">✎</span>'
-                + _sr("checked in part, argued in part in prose"))
+                + _sr(_("checked in part, argued in part in prose")))
     return _mark_html("verified")
 
 
@@ -749,43 +762,49 @@ def claim_html(result: ClaimResult) -> str:
     """The HTML form of :func:`render_claim`: a badge that opens the table of the steps."""
     c = result.claim
     kind = claim_kind(c)
+    title = _prose_html(tr(c.title))
+    others = _other_kinds(c)
     summary = (
         f'<summary class="quatbook-badge">{_badge_mark(result.steps, bool(c.argued))} '
-        f'<span class="quatbook-badge-name">Machine check: {_prose_html(c.title)}</span>'
-        f'<span class="quatbook-badge-facts"> · <span class="quatbook-kind">{_esc(kind)}</span>'
-        + (f'<span class="quatbook-kind-others"> (also {_esc(", ".join(_other_kinds(c)))})</span>'
-           if _other_kinds(c) else "")
+        '<span class="quatbook-badge-name">' + _esc(_("Machine check: {title}")).format(title=title) + "</span>"
+        f'<span class="quatbook-badge-facts"> · <span class="quatbook-kind">{_esc(kind_name(kind))}</span>'
+        + ('<span class="quatbook-kind-others"> '
+           + _esc(_("(also {kinds})").format(kinds=", ".join(map(kind_name, others)))) + "</span>"
+           if others else "")
         + f" · {_esc(_steps_count(result.steps))}</span></summary>"
     )
     # a link may not sit inside the <summary> (a control inside a control): it follows the
     # <details>, and the stylesheet places it at the end of the badge's line
-    howto = (f'<a class="quatbook-howto" href="{HOWTO_HREF}" title="How to read a machine check">'
-             '<span aria-hidden="true">?</span>' + _sr("How to read a machine check") + "</a>")
+    howto_text = _("How to read a machine check")
+    howto = (f'<a class="quatbook-howto" href="{HOWTO_HREF}" title="{_esc(howto_text)}">'
+             '<span aria-hidden="true">?</span>' + _sr(howto_text) + "</a>")
     twin = c.twin
     body = (
         '<div class="quatbook-ledger-body">'
-        '<p class="quatbook-claim-head">Claim:</p>'
+        '<p class="quatbook-claim-head">' + _esc(_("Claim:")) + "</p>"
         f'<div class="quatbook-statement">{_math_lines(_wrap(split_clauses(_statement_tex(c))))}</div>'
         + _steps_table(_step_rows_html(result.steps),
-                       "The steps of the machine check: " + _prose_html(c.title))
+                       _esc(_("The steps of the machine check: {title}")).format(title=title))
         + _argued_line(c)
         + _kinds_line(c)
         + '<p class="quatbook-ledger-foot">'
-        + ("Negative twin, rejected by the same check: " + _prose_html(twin.description) + ". "
+        + (_esc(_("Negative twin, rejected by the same check: {description}.")).format(
+            description=_prose_html(tr(twin.description))) + " "
            if result.twin_rejected else "")
-        + f"Run it yourself: {_command(f'python -m quatbook verify {c.label}')}"
-        ' <span aria-hidden="true">∎</span></p></div>'
+        + _esc(_("Run it yourself: {command}")).format(command=_command(f"python -m quatbook verify {c.label}"))
+        + ' <span aria-hidden="true">∎</span></p></div>'
     )
     notes = ""
     formal = _formal_links(c)
     if formal:
         links = "; ".join(f'<a href="{_esc(url)}">{text}</a>' if url else text
                           for text, url in formal)
-        notes += f'<p class="quatbook-ledger-note">Proved formally elsewhere: {links}.</p>'
+        notes += ('<p class="quatbook-ledger-note">'
+                  + _esc(_("Proved formally elsewhere: {links}.")).format(links=links) + "</p>")
     limits = getattr(c, "limits", None)
     if limits:
-        notes += ('<p class="quatbook-ledger-note"><strong>Not established by sympy:</strong> '
-                  + _prose_html(limits) + "</p>")
+        notes += ('<p class="quatbook-ledger-note"><strong>' + _esc(_("Not established by sympy:"))
+                  + "</strong> " + _prose_html(tr(limits)) + "</p>")
     return (f'<div class="quatbook-ledger quatbook-claim"><details>{summary}{body}</details>'
             f"{howto}{notes}</div>")
 
@@ -794,16 +813,18 @@ def twin_html(result: ClaimResult) -> str:
     """The HTML form of :func:`render_twin`: the wrong variant, its rejected step, the residual."""
     c, t = result.claim, result.claim.twin
     bad = result.twin_failure()
-    title = f"Negative twin of “{_prose_html(c.title)}”: {_prose_html(t.description)}"
+    claim_title = _prose_html(tr(c.title))
+    title = _esc(_("Negative twin of “{title}”: {description}")).format(
+        title=claim_title, description=_prose_html(tr(t.description)))
     if bad:
         k = sum(not r.ok for r in result.twin_steps)
-        foot = _mark_html("failed", "Rejected") + _esc(
-            f": {k} line{'s' if k != 1 else ''} that do{'' if k != 1 else 'es'} not follow, "
-            f"marked with {'their' if k != 1 else 'its'} residual.")
+        foot = _mark_html("failed", _("Rejected")) + _esc(": " + ngettext(
+            "{k} line that does not follow, marked with its residual.",
+            "{k} lines that do not follow, marked with their residual.", k).format(k=k))
     else:
-        foot = f'<strong style="color:{BAD_COLOUR}">ACCEPTED (defect)</strong>'
-    body = (_steps_table(_step_rows_html(result.twin_steps, "rejected"),
-                         "The steps of the negative twin of " + _prose_html(c.title))
+        foot = f'<strong style="color:{BAD_COLOUR}">' + _esc(_("ACCEPTED (defect)")) + "</strong>"
+    body = (_steps_table(_step_rows_html(result.twin_steps, _("rejected")),
+                         _esc(_("The steps of the negative twin of {title}")).format(title=claim_title))
             + f'<p class="quatbook-ledger-foot">{foot}</p>')
     return _box("twin", title, body)
 
@@ -811,19 +832,22 @@ def twin_html(result: ClaimResult) -> str:
 def errata_html(entries) -> str:
     """The HTML form of :func:`render_errata`: one list item per printed formula, all open."""
     items = []
+    printed, check, residual, corrected = _("printed"), _("check"), _("residual"), _("corrected")
+    fails = _("fails")
     for e in entries:
         items.append(
             '<li class="quatbook-erratum">'
             f'<p class="quatbook-erratum-where"><strong>{_esc(e["label"])}</strong>: '
-            f'{_prose_html(e["where"])}</p><dl>'
-            f'<dt>printed</dt><dd>{_math_lines(_wrap(split_relations(e["printed"])))}</dd>'
-            f'<dt>check</dt><dd>{_mark_html("failed", "fails")}: {_prose_html(e["check"])}</dd>'
-            f'<dt>residual</dt><dd>{_residual_html(e["residual"])}</dd>'
-            f'<dt>corrected</dt><dd>{_math_lines(_wrap(split_relations(e["corrected"])))}</dd>'
+            f'{_prose_html(tr(e["where"]))}</p><dl>'
+            f'<dt>{_esc(printed)}</dt><dd>{_math_lines(_wrap(split_relations(e["printed"])))}</dd>'
+            f'<dt>{_esc(check)}</dt><dd>{_mark_html("failed", fails)}: {_prose_html(tr(e["check"]))}</dd>'
+            f'<dt>{_esc(residual)}</dt><dd>{_residual_html(e["residual"])}</dd>'
+            f'<dt>{_esc(corrected)}</dt><dd>{_math_lines(_wrap(split_relations(e["corrected"])))}</dd>'
             "</dl></li>"
         )
     n = len(entries)
-    title = _esc(f"{n} formula{'s' if n != 1 else ''} of the lecture that fail as printed")
+    title = _esc(ngettext("{n} formula of the lecture that fails as printed",
+                          "{n} formulas of the lecture that fail as printed", n).format(n=n))
     return _box("errata", title, "<ol>" + "".join(items) + "</ol>")
 
 
@@ -880,36 +904,41 @@ def render_claim(result: ClaimResult) -> LedgerDisplay:
     c = result.claim
     kind = claim_kind(c)
     head = [
-        r"&" + _text(f"Machine check: {c.title} ({kind})") + r" &&",
+        r"&" + _text(_("Machine check: {title} ({kind})").format(title=tr(c.title), kind=kind_name(kind)))
+        + r" &&",
         r"&" + _statement_tex(c) + r" &&",
     ]
     rows = head + _step_rows(result.steps)
-    rows.append("&" + _text(_steps_count(result.steps) + "; negative twin rejected") + r" && \blacksquare")
+    rows.append("&" + _text(_("{steps}; negative twin rejected").format(steps=_steps_count(result.steps)))
+                + r" && \blacksquare")
     limits = getattr(c, "limits", None)
     if limits:
-        rows.append("&" + _text("Not established by sympy: ") + _prose_tex(limits) + " &&")
-    plain = f"{c.title} [{kind}] {_steps_count(result.steps)}"
+        rows.append("&" + _text(_("Not established by sympy:") + " ") + _prose_tex(tr(limits)) + " &&")
+    plain = f"{tr(c.title)} [{kind_name(kind)}] {_steps_count(result.steps)}"
     return LedgerDisplay(rows, plain, claim_html(result))
 
 
 def render_twin(result: ClaimResult) -> LedgerDisplay:
     c, t = result.claim, result.claim.twin
-    rows = [r"&" + _text(f"Negative twin of: {c.title}") + r"\ " + _prose_tex(t.description) + r" &&"]
+    rows = [r"&" + _text(_("Negative twin of: {title}").format(title=tr(c.title))) + r"\ "
+            + _prose_tex(tr(t.description)) + r" &&"]
     rows += _step_rows(result.twin_steps)
     bad = result.twin_failure()
-    rows.append("&" + _text("rejected: the first line that does not follow is marked")
-                + r" && \text{✗}" if bad else "&" + _text("ACCEPTED (defect)") + " &&")
-    plain = f"{c.title} twin: {reason_plain(t.description)} -> {'rejected' if bad else 'ACCEPTED'}"
+    rows.append("&" + _text(_("rejected: the first line that does not follow is marked"))
+                + r" && \text{✗}" if bad else "&" + _text(_("ACCEPTED (defect)")) + " &&")
+    plain = _("{title} twin: {description} -> {verdict}").format(
+        title=tr(c.title), description=reason_plain(tr(t.description)),
+        verdict=_("rejected") if bad else _("ACCEPTED"))
     return LedgerDisplay(rows, plain, twin_html(result))
 
 
 def render_errata(entries) -> LedgerDisplay:
     rows = []
     for k, e in enumerate(entries, 1):
-        rows.append("&" + _text(f"{k}. {e['label']}: ") + _prose_tex(e["where"]) + " &&")
-        rows.append(r"&\quad\text{printed: } " + e["printed"] + " &&")
-        rows.append(r"&\quad\text{check: } " + _prose_tex(e["check"]) + " &&")
-        rows.append(r"&\quad\text{residual: } " + e["residual"] + " &&")
-        rows.append(r"&\quad\text{corrected: } " + e["corrected"] + " &&")
-    plain = "\n".join(f"{e['label']}: {reason_plain(e['where'])}" for e in entries)
+        rows.append("&" + _text(f"{k}. {e['label']}: ") + _prose_tex(tr(e["where"])) + " &&")
+        rows.append(r"&\quad" + _text(_("printed: ")) + " " + e["printed"] + " &&")
+        rows.append(r"&\quad" + _text(_("check: ")) + " " + _prose_tex(tr(e["check"])) + " &&")
+        rows.append(r"&\quad" + _text(_("residual: ")) + " " + e["residual"] + " &&")
+        rows.append(r"&\quad" + _text(_("corrected: ")) + " " + e["corrected"] + " &&")
+    plain = "\n".join(f"{e['label']}: {reason_plain(tr(e['where']))}" for e in entries)
     return LedgerDisplay(rows, plain, errata_html(entries))

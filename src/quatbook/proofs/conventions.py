@@ -12,6 +12,7 @@ import sympy as sp
 
 from quatbook.proofs import symbolic as Q
 from quatbook.proofs._core import Claim, Step, Twin, claim
+from quatbook.proofs._text import N_
 from quatbook.proofs.notation import Fn, quaternion_fn
 
 p, q = Q.quaternion("p"), Q.quaternion("q")
@@ -76,22 +77,22 @@ def _jpl_product():
     J = jpl_product
     return Claim(
         "prop-jpl-product", "conventions",
-        "The JPL product is Hamilton's reversed",
+        N_("The JPL product is Hamilton's reversed"),
         r"\operatorname{jpl}(p, q) = qp,\ \operatorname{jpl}(\mathbf i, \mathbf j) = -\mathbf k,\ "
         r"\operatorname{jpl}(\operatorname{jpl}(q, \mathbf r), \bar q) = \bar q\,\mathbf r\,q",
         [
             Step(Q.held(J, p, q), Q.qmul(q, p), "expand",
-                 r"only the cross product changes sign, and $\mathbf v_2\times\mathbf v_1 = -\mathbf v_1\times\mathbf v_2$",
+                 N_(r"only the cross product changes sign, and $\mathbf v_2\times\mathbf v_1 = -\mathbf v_1\times\mathbf v_2$"),
                  lhs_latex=r"\operatorname{jpl}(p, q)", rhs_latex="qp"),
-            Step(Q.held(J, I4["i"], I4["j"]), -I4["k"], "expand", r"so $\operatorname{jpl}(\mathbf i, \mathbf j) = -\mathbf k$, where Hamilton's $\mathbf i\mathbf j = \mathbf k$",
+            Step(Q.held(J, I4["i"], I4["j"]), -I4["k"], "expand", N_(r"so $\operatorname{jpl}(\mathbf i, \mathbf j) = -\mathbf k$, where Hamilton's $\mathbf i\mathbf j = \mathbf k$"),
                  lhs_latex=r"\operatorname{jpl}(\mathbf i, \mathbf j)", rhs_latex=r"-\mathbf k"),
             Step(J(J(q, r), Q.qconj(q)), Q.qmul(Q.qmul(Q.qconj(q), Q.pure(r)), q), "expand",
-                 r"the JPL sandwich is Hamilton's with $q$ and $\bar q$ exchanged",
+                 N_(r"the JPL sandwich is Hamilton's with $q$ and $\bar q$ exchanged"),
                  lhs_latex=r"\operatorname{jpl}(\operatorname{jpl}(q, \mathbf r), \bar q)",
                  rhs_latex=r"\bar q\,\mathbf r\,q"),
         ],
-        Twin(r"the JPL product is Hamilton's: $\operatorname{jpl}(p, q) = pq$",
-             [Step(J(p, q), Q.qmul(p, q), "expand", "the same product",
+        Twin(N_(r"the JPL product is Hamilton's: $\operatorname{jpl}(p, q) = pq$"),
+             [Step(J(p, q), Q.qmul(p, q), "expand", N_("the same product"),
                    lhs_latex=r"\operatorname{jpl}(p, q)", rhs_latex="pq")]),
         conclusion=[(Q.held(J, p, q), Q.qmul(q, p)), (Q.held(J, I4["i"], I4["j"]), -I4["k"]),
                     (J(J(q, r), Q.qconj(q)), Q.qmul(Q.qmul(Q.qconj(q), Q.pure(r)), q))],
@@ -105,31 +106,31 @@ def _four_readings():
     qb = Q.qconj(q)
     return Claim(
         "prop-four-readings", "conventions",
-        "Active and passive matrices of one quaternion",
+        N_("Active and passive matrices of one quaternion"),
         r"q\,\mathbf r\,\bar q = (0, R(q)\,\mathbf r),\ \bar q\,\mathbf r\,q = (0, R(q)^{\mathsf T}\mathbf r),\ "
         r"R(\bar q) = R(q)^{\mathsf T},\ R(pq) = R(p)\,R(q),\ R(pq)^{\mathsf T} = R(q)^{\mathsf T}R(p)^{\mathsf T};\ "
         r"q \in \mathbb H_1 \implies R(q)^{\mathsf T}R(q) = I",
         [
             Step(Q.qmul(Q.qmul(q, Q.pure(r)), qb), Q.pure(R(q) * r), "expand",
-                 r"Hamilton's sandwich: the active rotation, the matrix $R(q)$",
+                 N_(r"Hamilton's sandwich: the active rotation, the matrix $R(q)$"),
                  lhs_latex=r"q\,\mathbf r\,\bar q", rhs_latex=r"(0, R(q)\,\mathbf r)"),
             Step(Q.qmul(Q.qmul(qb, Q.pure(r)), q), Q.pure(R(q).T * r), "expand",
-                 r"the sandwich the other way round (Hamilton passive, or JPL's sandwich): the transpose",
+                 N_(r"the sandwich the other way round (Hamilton passive, or JPL's sandwich): the transpose"),
                  lhs_latex=r"\bar q\,\mathbf r\,q", rhs_latex=r"(0, R(q)^{\mathsf T}\mathbf r)"),
-            Step(Q.held(R, qb), R(q).T, "expand", r"the transpose is the matrix of the conjugate",
+            Step(Q.held(R, qb), R(q).T, "expand", N_(r"the transpose is the matrix of the conjugate"),
                  lhs_latex=r"R(\bar q)", rhs_latex=r"R(q)^{\mathsf T}"),
             Step(R(Q.qmul(p, q)), R(p) * R(q), "expand",
-                 r"active: $pq$ applies $q$ first, then $p$",
+                 N_(r"active: $pq$ applies $q$ first, then $p$"),
                  lhs_latex="R(pq)", rhs_latex=r"R(p)\,R(q)"),
             Step(R(Q.qmul(p, q)).T, R(q).T * R(p).T, "expand",
-                 r"passive: the same product changes coordinates by $p$ first, then by $q$",
+                 N_(r"passive: the same product changes coordinates by $p$ first, then by $q$"),
                  lhs_latex=r"R(pq)^{\mathsf T}", rhs_latex=r"R(q)^{\mathsf T}R(p)^{\mathsf T}"),
             Step(R(q).T * R(q), sp.eye(3), "Groebner",
-                 r"for a unit $q$ the transpose is the inverse: the passive matrix undoes the active one",
+                 N_(r"for a unit $q$ the transpose is the inverse: the passive matrix undoes the active one"),
                  hypotheses=(UNIT,), lhs_latex=r"R(q)^{\mathsf T}R(q)", rhs_latex="I"),
         ],
-        Twin(r"the passive sandwich gives the same matrix: $\bar q\,\mathbf r\,q = (0, R(q)\,\mathbf r)$",
-             [Step(Q.qmul(Q.qmul(qb, Q.pure(r)), q), Q.pure(R(q) * r), "expand", "the sandwich",
+        Twin(N_(r"the passive sandwich gives the same matrix: $\bar q\,\mathbf r\,q = (0, R(q)\,\mathbf r)$"),
+             [Step(Q.qmul(Q.qmul(qb, Q.pure(r)), q), Q.pure(R(q) * r), "expand", N_("the sandwich"),
                    lhs_latex=r"\bar q\,\mathbf r\,q", rhs_latex=r"(0, R(q)\,\mathbf r)")]),
         conclusion=[(Q.qmul(Q.qmul(q, Q.pure(r)), qb), Q.pure(R(q) * r)),
                     (Q.qmul(Q.qmul(qb, Q.pure(r)), q), Q.pure(R(q).T * r)),
@@ -147,16 +148,16 @@ def _scalar_last():
     R = Q.rotation_matrix
     return Claim(
         "prop-scalar-last", "conventions",
-        "Scalar-last storage",
+        N_("Scalar-last storage"),
         r"q = (w, x, y, z),\ u = (x, y, z, w) \implies R_{\mathrm{last}}(u) = R(q)",
         [
             Step(Q.held(scalar_last_matrix, u), R(q), "expand",
-                 r"the scalar-last formula, read with $u = (x, y, z, w)$, is $R(q)$: every index of "
-                 r"the scalar moves from first to last",
+                 N_(r"the scalar-last formula, read with $u = (x, y, z, w)$, is $R(q)$: every index of "
+                 r"the scalar moves from first to last"),
                  lhs_latex=r"R_{\mathrm{last}}(u)", rhs_latex="R(q)"),
         ],
-        Twin(r"the stored numbers read scalar first: $R(u) = R(q)$",
-             [Step(R(u), R(q), "expand", "the same matrix", lhs_latex="R(u)", rhs_latex="R(q)")]),
+        Twin(N_(r"the stored numbers read scalar first: $R(u) = R(q)$"),
+             [Step(R(u), R(q), "expand", N_("the same matrix"), lhs_latex="R(u)", rhs_latex="R(q)")]),
         conclusion=[(Q.held(scalar_last_matrix, u), R(q))],
         env=env(u=u, w=w, x=x, y=y, z=z, **{r"R_{\mathrm{last}}": quaternion_fn(scalar_last_matrix)}),
     )
@@ -169,22 +170,22 @@ def _intrinsic_extrinsic():
     Rn = axis_rotation(n, beta)
     return Claim(
         "prop-intrinsic-extrinsic", "conventions",
-        "Intrinsic is extrinsic reversed",
+        N_("Intrinsic is extrinsic reversed"),
         r"\mathbf n = R_x(\alpha)\,\mathbf e_y \implies "
         r"R_{\mathbf n}(\beta) = R_x(\alpha)\,R_y(\beta)\,R_x(\alpha)^{\mathsf T},\ "
         r"R_{\mathbf n}(\beta)\,R_x(\alpha) = R_x(\alpha)\,R_y(\beta)",
         [
             Step(Rn, Rx(alpha) * Ry(beta) * Rx(alpha).T, TRIG,
-                 r"a turn about the moved axis $\mathbf n = R_x(\alpha)\mathbf e_y$ is the turn about "
-                 r"$\mathbf e_y$ conjugated by $R_x(\alpha)$",
+                 N_(r"a turn about the moved axis $\mathbf n = R_x(\alpha)\mathbf e_y$ is the turn about "
+                 r"$\mathbf e_y$ conjugated by $R_x(\alpha)$"),
                  lhs_latex=r"R_{\mathbf n}(\beta)", rhs_latex=r"R_x(\alpha)\,R_y(\beta)\,R_x(\alpha)^{\mathsf T}"),
             Step(Rn * Rx(alpha), Rx(alpha) * Ry(beta), TRIG,
-                 r"so turning by $\alpha$ about $\mathbf e_x$ and then by $\beta$ about the moved axis $\mathbf n$ is "
-                 r"$R_x(\alpha)R_y(\beta)$: the factors in the order the letters are read",
+                 N_(r"so turning by $\alpha$ about $\mathbf e_x$ and then by $\beta$ about the moved axis $\mathbf n$ is "
+                 r"$R_x(\alpha)R_y(\beta)$: the factors in the order the letters are read"),
                  lhs_latex=r"R_{\mathbf n}(\beta)\,R_x(\alpha)", rhs_latex=r"R_x(\alpha)\,R_y(\beta)"),
         ],
-        Twin(r"the second turn about the fixed $y$ axis gives the same: $R_y(\beta)R_x(\alpha) = R_x(\alpha)R_y(\beta)$",
-             [Step(Ry(beta) * Rx(alpha), Rx(alpha) * Ry(beta), TRIG, "the same product",
+        Twin(N_(r"the second turn about the fixed $y$ axis gives the same: $R_y(\beta)R_x(\alpha) = R_x(\alpha)R_y(\beta)$"),
+             [Step(Ry(beta) * Rx(alpha), Rx(alpha) * Ry(beta), TRIG, N_("the same product"),
                    lhs_latex=r"R_y(\beta)\,R_x(\alpha)", rhs_latex=r"R_x(\alpha)\,R_y(\beta)")]),
         conclusion=[(Rn, Rx(alpha) * Ry(beta) * Rx(alpha).T), (Rn * Rx(alpha), Rx(alpha) * Ry(beta))],
         env=env(**{"R_x": Fn(Rx), "R_y": Fn(Ry), r"R_{\mathbf n}": Fn(lambda t: axis_rotation(n, t)),
@@ -198,20 +199,20 @@ def _row_vectors():
     B = sp.Matrix(3, 3, sp.symbols("b0:9", real=True))
     return Claim(
         "prop-row-vectors", "conventions",
-        "Row vectors transpose the matrices",
+        N_("Row vectors transpose the matrices"),
         r"(A\,\mathbf r)^{\mathsf T} = \mathbf r^{\mathsf T}A^{\mathsf T},\ "
         r"(B\,A\,\mathbf r)^{\mathsf T} = \mathbf r^{\mathsf T}A^{\mathsf T}B^{\mathsf T}",
         [
             Step(Q.held(lambda M, v: (M * v).T, A, r), r.T * A.T, "expand",
-                 r"a row-vector library stores $A^{\mathsf T}$ and multiplies on the right",
+                 N_(r"a row-vector library stores $A^{\mathsf T}$ and multiplies on the right"),
                  lhs_latex=r"(A\,\mathbf r)^{\mathsf T}", rhs_latex=r"\mathbf r^{\mathsf T}A^{\mathsf T}"),
             Step((B * A * r).T, r.T * A.T * B.T, "expand",
-                 r"and composes left to right: first $A$, then $B$",
+                 N_(r"and composes left to right: first $A$, then $B$"),
                  lhs_latex=r"(B\,A\,\mathbf r)^{\mathsf T}",
                  rhs_latex=r"\mathbf r^{\mathsf T}A^{\mathsf T}B^{\mathsf T}"),
         ],
-        Twin(r"the column-vector matrix used on a row vector: $\mathbf r^{\mathsf T}A = (A\,\mathbf r)^{\mathsf T}$",
-             [Step(r.T * A, (A * r).T, "expand", "the same vector",
+        Twin(N_(r"the column-vector matrix used on a row vector: $\mathbf r^{\mathsf T}A = (A\,\mathbf r)^{\mathsf T}$"),
+             [Step(r.T * A, (A * r).T, "expand", N_("the same vector"),
                    lhs_latex=r"\mathbf r^{\mathsf T}A", rhs_latex=r"(A\,\mathbf r)^{\mathsf T}")]),
         conclusion=[(Q.held(lambda M, v: (M * v).T, A, r), r.T * A.T), ((B * A * r).T, r.T * A.T * B.T)],
         env=env(A=A, B=B),

@@ -7,6 +7,7 @@ import sympy as sp
 from quatbook.proofs import lecture as L
 from quatbook.proofs import symbolic as Q
 from quatbook.proofs._core import _BUILDERS, Step, Word, check_step, run
+from quatbook.proofs._text import N_, Message
 
 
 def _notation_check():
@@ -55,10 +56,10 @@ def errata():
     if not note.ok:
         entries.append({
             "label": "def-quaternion",
-            "where": r"slide 'Kvaterniony - definice' (line 43), the notation $q = (a, \mathbf v)$",
+            "where": N_(r"slide 'Kvaterniony - definice' (line 43), the notation $q = (a, \mathbf v)$"),
             "printed": r"q = a + b\mathbf i + c\mathbf j + d\mathbf k = (a, \mathbf v),"
                        r"\ \text{kde } s \in \mathbb R",
-            "check": r"the scalar declared ($s$) appears in the printed pair $(a, \mathbf v)$",
+            "check": N_(r"the scalar declared ($s$) appears in the printed pair $(a, \mathbf v)$"),
             "residual": note.residual_latex(),
             "corrected": r"q = s + x\mathbf i + y\mathbf j + z\mathbf k = (s, \mathbf v),"
                          r"\ s\in\mathbb R,\ \mathbf v = (x, y, z)",
@@ -67,9 +68,9 @@ def errata():
     if not unit.ok:
         entries.append({
             "label": "def-special-quaternions",
-            "where": "slide 'Kvaterniony - definice' (line 65), the unit element (typography)",
+            "where": N_("slide 'Kvaterniony - definice' (line 65), the unit element (typography)"),
             "printed": r"\mathbf 1 = (1, (\mathbf 0, \mathbf 0, \mathbf 0))",
-            "check": r"the vector part of $\mathbf 1$ is one vector of $\mathbb R^3$ (three numbers)",
+            "check": N_(r"the vector part of $\mathbf 1$ is one vector of $\mathbb R^3$ (three numbers)"),
             "residual": unit.residual_latex(),
             "corrected": r"\mathbf 1 = (1, \mathbf 0) = (1, (0, 0, 0))",
         })
@@ -85,7 +86,9 @@ def errata():
             "label": label,
             "where": twin.where,
             "printed": twin.printed,
-            "check": (bad.step.reason or "") + f" [{bad.step.method}]",
+            # the English text, translated whole where it is shown (quatbook.proofs._text.tr)
+            "check": Message(N_("{reason} [{method}]"), reason=Message(bad.step.reason or ""),
+                             method=Message(bad.step.method)),
             "residual": bad.residual_latex() if len(bad.residual_latex()) < 800
             else r"\neq 0\ \text{(long)}",
             "corrected": twin.corrected,

@@ -9,6 +9,7 @@ import sympy as sp
 
 from quatbook.proofs import lecture as L
 from quatbook.proofs._core import Claim, Step, Twin, claim
+from quatbook.proofs._text import N_
 from quatbook.proofs.notation import Fn
 from quatbook.proofs._guards import Conclusion
 
@@ -45,16 +46,16 @@ def _euler_matrix_rotation():
     Rw = A * wrong_B * C
     return Claim(
         "prop-euler-matrix-rotation", "euler",
-        "The lecture's matrix is a rotation",
+        N_("The lecture's matrix is a rotation"),
         r"E(\alpha,\beta,\gamma)^{\mathsf T} E(\alpha,\beta,\gamma) = I,\quad \det E(\alpha,\beta,\gamma) = 1",
         [
-            Step(R.T * R, sp.eye(3), TRIG, r"$E^{\mathsf T} E = I$ entry by entry",
+            Step(R.T * R, sp.eye(3), TRIG, N_(r"$E^{\mathsf T} E = I$ entry by entry"),
                  lhs_latex=r"E^{\mathsf T}E"),
-            Step(R.det(), 1, TRIG, r"$\det E = 1$", lhs_latex=r"\det E"),
+            Step(R.det(), 1, TRIG, N_(r"$\det E = 1$"), lhs_latex=r"\det E"),
         ],
-        Twin(r"a sign slip in the middle factor: entry $(3,1)$ printed as $-\sin\beta$",
-             [Step(Rw.T * Rw, sp.eye(3), TRIG, r"$E^{\mathsf T} E = I$", lhs_latex=r"E^{\mathsf T}E"),
-              Step(Rw.det(), 1, TRIG, r"$\det E = 1$", lhs_latex=r"\det E")],
+        Twin(N_(r"a sign slip in the middle factor: entry $(3,1)$ printed as $-\sin\beta$"),
+             [Step(Rw.T * Rw, sp.eye(3), TRIG, N_(r"$E^{\mathsf T} E = I$"), lhs_latex=r"E^{\mathsf T}E"),
+              Step(Rw.det(), 1, TRIG, N_(r"$\det E = 1$"), lhs_latex=r"\det E")],
              env={"E": Rw}),
         env=env(),
         conclusion=[(R.T * R, sp.eye(3)), (R.det(), 1)],
@@ -67,27 +68,27 @@ def _gimbal_lock():
     down = L.euler_matrix(alpha, -sp.pi / 2, gamma)
     return Claim(
         "thm-gimbal-lock", "euler",
-        "Gimbal lock",
+        N_("Gimbal lock"),
         r"E(\alpha, \tfrac{\pi}{2}, \gamma) = \begin{pmatrix} 0 & \sin(\alpha+\gamma) & -\cos(\alpha+\gamma)"
         r" \\ 0 & \cos(\alpha+\gamma) & \sin(\alpha+\gamma) \\ 1 & 0 & 0 \end{pmatrix},\quad "
         r"E(\alpha, -\tfrac{\pi}{2}, \gamma) = \begin{pmatrix} 0 & \sin(\alpha-\gamma) & \cos(\alpha-\gamma)"
         r" \\ 0 & \cos(\alpha-\gamma) & -\sin(\alpha-\gamma) \\ -1 & 0 & 0 \end{pmatrix}",
         [
-            Step(up, lock_matrix(alpha + gamma, 1), TRIG, r"$\beta = \pi/2$: only $\alpha + \gamma$ occurs",
+            Step(up, lock_matrix(alpha + gamma, 1), TRIG, N_(r"$\beta = \pi/2$: only $\alpha + \gamma$ occurs"),
                  lhs_latex=r"E(\alpha, \tfrac{\pi}{2}, \gamma)"),
             Step(L.euler_matrix(alpha + t, sp.pi / 2, gamma - t), up, TRIG,
-                 r"so $(\alpha + t, \gamma - t)$ gives the same matrix for every $t$",
+                 N_(r"so $(\alpha + t, \gamma - t)$ gives the same matrix for every $t$"),
                  lhs_latex=r"E(\alpha + t, \tfrac{\pi}{2}, \gamma - t)",
                  rhs_latex=r"E(\alpha, \tfrac{\pi}{2}, \gamma)"),
-            Step(down, lock_matrix(alpha - gamma, -1), TRIG, r"$\beta = -\pi/2$: only $\alpha - \gamma$ occurs",
+            Step(down, lock_matrix(alpha - gamma, -1), TRIG, N_(r"$\beta = -\pi/2$: only $\alpha - \gamma$ occurs"),
                  lhs_latex=r"E(\alpha, -\tfrac{\pi}{2}, \gamma)"),
             Step(L.euler_matrix(alpha + t, -sp.pi / 2, gamma + t), down, TRIG,
-                 r"so $(\alpha + t, \gamma + t)$ gives the same matrix for every $t$",
+                 N_(r"so $(\alpha + t, \gamma + t)$ gives the same matrix for every $t$"),
                  lhs_latex=r"E(\alpha + t, -\tfrac{\pi}{2}, \gamma + t)",
                  rhs_latex=r"E(\alpha, -\tfrac{\pi}{2}, \gamma)"),
         ],
-        Twin(r"the signs swapped: $\alpha - \gamma$ at $\beta = \pi/2$",
-             [Step(up, lock_matrix(alpha - gamma, 1), TRIG, r"$\beta = \pi/2$",
+        Twin(N_(r"the signs swapped: $\alpha - \gamma$ at $\beta = \pi/2$"),
+             [Step(up, lock_matrix(alpha - gamma, 1), TRIG, N_(r"$\beta = \pi/2$"),
                    lhs_latex=r"E(\alpha, \tfrac{\pi}{2}, \gamma)")]),
         env=env(),
         conclusion=[(up, lock_matrix(alpha + gamma, 1)), (down, lock_matrix(alpha - gamma, -1)),
@@ -118,21 +119,21 @@ def _jacobian_rank():
     gram2 = (J0[:, :2].T * J0[:, :2]).det()
     return Claim(
         "thm-euler-jacobian-rank", "euler",
-        "The Jacobian of the Euler-angle map loses rank exactly at gimbal lock",
+        N_("The Jacobian of the Euler-angle map loses rank exactly at gimbal lock"),
         r"\det(J^{\mathsf T}J) = 8\cos^2\beta;\ \cos\beta = 0 \iff \det(J^{\mathsf T}J) = 0\ \text{(rank below 3)};\ "
         r"\cos\beta\big|_{\beta=\pi/2} = 0,\ "
         r"\det(J_{\alpha\beta}^{\mathsf T}J_{\alpha\beta})\big|_{\beta=\pi/2} \neq 0\ \text{(rank 2)}",
         [
-            Step(gram, expected, TRIG, "Gram matrix of the three partial derivatives",
+            Step(gram, expected, TRIG, N_("Gram matrix of the three partial derivatives"),
                  lhs_latex=r"J^{\mathsf T}J"),
             Step(gram.det(), 8 * sp.cos(beta) ** 2, TRIG,
-                 r"rank $J < 3$ iff $\det(J^{\mathsf T} J) = 0$ (Cauchy–Binet), that is iff $\cos\beta = 0$",
+                 N_(r"rank $J < 3$ iff $\det(J^{\mathsf T} J) = 0$ (Cauchy–Binet), that is iff $\cos\beta = 0$"),
                  lhs_latex=r"\det J^{\mathsf T}J"),
-            Step(gram2, 0, "nonzero", r"at $\beta = \pi/2$ the $\alpha$- and $\beta$-columns stay independent: rank 2",
+            Step(gram2, 0, "nonzero", N_(r"at $\beta = \pi/2$ the $\alpha$- and $\beta$-columns stay independent: rank 2"),
                  lhs_latex=r"\det (J_{\alpha\beta}^{\mathsf T} J_{\alpha\beta})\big|_{\beta=\pi/2}"),
         ],
-        Twin(r"the rank drops where $\sin\beta = 0$",
-             [Step(gram.det(), 8 * sp.sin(beta) ** 2, TRIG, r"$\det(J^{\mathsf T} J)$",
+        Twin(N_(r"the rank drops where $\sin\beta = 0$"),
+             [Step(gram.det(), 8 * sp.sin(beta) ** 2, TRIG, N_(r"$\det(J^{\mathsf T} J)$"),
                    lhs_latex=r"\det J^{\mathsf T}J")]),
         env=env(**omegas()),
         conclusion=[(gram, expected), (gram.det(), 8 * sp.cos(beta) ** 2),

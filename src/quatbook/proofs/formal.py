@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import collections
 
+from quatbook.proofs._text import N_
+
 
 class Formal(collections.namedtuple("Formal", "system name url")):
     """A formal proof elsewhere: the system, the theorem's name, a link."""
@@ -45,22 +47,22 @@ FORMAL: dict = {
 
 LIMITS: dict = {
     "thm-covering-onto": (
-        "sympy checks the identities of the construction; that every $M \\in SO(3)$ is reached "
+        N_("sympy checks the identities of the construction; that every $M \\in SO(3)$ is reached "
         "(surjectivity onto $SO(3)$) also needs angles with prescribed cosine and sine, whose "
-        "existence is argued in prose."),
+        "existence is argued in prose.")),
     "thm-slerp-uniform": (
-        "sympy checks that the angle from $q_0$ is $t\\theta$ and the speed is the constant $\\theta$; "
+        N_("sympy checks that the angle from $q_0$ is $t\\theta$ and the speed is the constant $\\theta$; "
         "uniformity as a statement about measure (equal arcs in equal times, for every "
-        "sub-interval) follows from it but is not itself checked."),
+        "sub-interval) follows from it but is not itself checked.")),
     "prop-nlerp-same-path": (
-        "the existence of the angle $\\varphi(t)$ is argued in prose; that normalised LERP is not "
-        "uniform is decided by comparing two speeds, not as a statement about measure."),
+        N_("the existence of the angle $\\varphi(t)$ is argued in prose; that normalised LERP is not "
+        "uniform is decided by comparing two speeds, not as a statement about measure.")),
     "prop-polar-form": (
-        "the existence of $\\alpha = \\arccos s$ (and the case $\\mathbf v = \\mathbf 0$) is argued in "
-        "prose; sympy checks that the polar form with these values is $q$."),
+        N_("the existence of $\\alpha = \\arccos s$ (and the case $\\mathbf v = \\mathbf 0$) is argued in "
+        "prose; sympy checks that the polar form with these values is $q$.")),
     "prop-hopf-fiber-circle": (
-        "the existence of the parameter $t$ of a point of the circle is argued in prose; the rest "
-        "is decided."),
+        N_("the existence of the parameter $t$ of a point of the circle is argued in prose; the rest "
+        "is decided.")),
     "prop-x-to-y": (
-        "the existence of the angle $\\varphi$ is argued in prose; the rest is decided."),
+        N_("the existence of the angle $\\varphi$ is argued in prose; the rest is decided.")),
 }

@@ -8,6 +8,7 @@ from quatbook.proofs import lecture as L
 from quatbook.proofs import symbolic as Q
 from quatbook.proofs.rotation import n as axis, r as vec_r
 from quatbook.proofs._core import Claim, Step, Twin, claim
+from quatbook.proofs._text import N_
 from quatbook.proofs.notation import ASSUME, Fn, quaternion_fn
 from quatbook.proofs._guards import Conclusion
 
@@ -46,12 +47,12 @@ def _slerp_unit():
     qt = slerp_at(phi)
     return Claim(
         "prop-slerp-unit", "interpolation",
-        "SLERP stays on the sphere",
+        N_("SLERP stays on the sphere"),
         KEYS_TEX + r",\ q_t = " + SLERP_TEX + r" \implies \|q_t\| = 1",
-        [Step(Q.qnorm2(qt), 1, TRIG, r"with $\varphi = t\theta$; $q_0$, $q_1$ unit, $q_0\cdot q_1 = \cos\theta$", hypotheses=KEYS,
+        [Step(Q.qnorm2(qt), 1, TRIG, N_(r"with $\varphi = t\theta$; $q_0$, $q_1$ unit, $q_0\cdot q_1 = \cos\theta$"), hypotheses=KEYS,
               lhs_latex=r"\|q_t\|^2")],
-        Twin("LERP stays on the unit sphere",
-             [Step(Q.qnorm2(L.lerp(q0, q1, t)), 1, TRIG, r"$q_0$, $q_1$ unit, $q_0\cdot q_1 = \cos\theta$",
+        Twin(N_("LERP stays on the unit sphere"),
+             [Step(Q.qnorm2(L.lerp(q0, q1, t)), 1, TRIG, N_(r"$q_0$, $q_1$ unit, $q_0\cdot q_1 = \cos\theta$"),
                    hypotheses=KEYS, lhs_latex=r"\|(1-t)q_0 + tq_1\|^2")], env={"t": t}),
         conclusion=[(Q.qnorm2(slerp_at(phi)), 1, KEYS)],
         env=env(a=theta - phi, b=phi),  # the proof's a = (1 - t)θ, b = tθ
@@ -65,16 +66,16 @@ def _slerp_endpoints():
     at0, at1 = (Q.held(lambda tt: L.slerp(q0, q1, theta, tt), t0) for t0 in (0, 1))
     return Claim(
         "prop-slerp-endpoints", "interpolation",
-        "SLERP hits both keys",
+        N_("SLERP hits both keys"),
         r"\sin\theta \neq 0,\ q_t = " + SLERP_TEX + r" \implies q_t\big|_{t=0} = q_0,\ q_t\big|_{t=1} = q_1",
         [
             Step(at0 - q0, sp.zeros(4, 1), TRIG,
-                 "$t = 0$: the weights are $1$ and $0$", lhs_latex=r"q_t\big|_{t=0} - q_0", rhs_latex="0"),
+                 N_("$t = 0$: the weights are $1$ and $0$"), lhs_latex=r"q_t\big|_{t=0} - q_0", rhs_latex="0"),
             Step(at1 - q1, sp.zeros(4, 1), TRIG,
-                 "$t = 1$: the weights are $0$ and $1$", lhs_latex=r"q_t\big|_{t=1} - q_1", rhs_latex="0"),
+                 N_("$t = 1$: the weights are $0$ and $1$"), lhs_latex=r"q_t\big|_{t=1} - q_1", rhs_latex="0"),
         ],
-        Twin("the two weights swapped",
-             [Step(swapped, q0, TRIG, r"$t = 0$", lhs_latex=r"q_t\big|_{t=0}", rhs_latex="q_0")],
+        Twin(N_("the two weights swapped"),
+             [Step(swapped, q0, TRIG, N_(r"$t = 0$"), lhs_latex=r"q_t\big|_{t=0}", rhs_latex="q_0")],
              env={"q_t": sp.sin(t * theta) / S * q0 + sp.sin((1 - t) * theta) / S * q1}),
         conclusion=[(at0 - q0, sp.zeros(4, 1)), (at1 - q1, sp.zeros(4, 1))],
         env=env(t=t, q_t=L.slerp(q0, q1, theta, t)),
@@ -88,20 +89,20 @@ def _slerp_uniform():
     no_div = (sp.sin(theta - phi) * q0 + sp.sin(phi) * q1)
     return Claim(
         "thm-slerp-uniform", "interpolation",
-        "SLERP is uniform",
+        N_("SLERP is uniform"),
         KEYS_TEX + r",\ q_t = " + SLERP_TEX + r" \implies q_0\cdot q_t = \cos t\theta,\ "
         r"q_1\cdot q_t = \cos(1-t)\theta,\ \Bigl\|\frac{dq_t}{dt}\Bigr\|^2 = \theta^2",
         [
             Step(Q.dot(q0, qt), sp.cos(phi), TRIG,
-                 r"with $\|q_t\| = 1$: the angle from $q_0$ is $\varphi = t\theta$", hypotheses=KEYS,
+                 N_(r"with $\|q_t\| = 1$: the angle from $q_0$ is $\varphi = t\theta$"), hypotheses=KEYS,
                  lhs_latex=r"q_0\cdot q_t", rhs_latex=r"\cos t\theta"),
-            Step(Q.dot(q1, qt), sp.cos(theta - phi), TRIG, r"and the angle to $q_1$ is $(1 - t)\theta$",
+            Step(Q.dot(q1, qt), sp.cos(theta - phi), TRIG, N_(r"and the angle to $q_1$ is $(1 - t)\theta$"),
                  hypotheses=KEYS, lhs_latex=r"q_1\cdot q_t", rhs_latex=r"\cos(1-t)\theta"),
-            Step(Q.qnorm2(dq), theta**2, TRIG, r"constant speed $\theta$", hypotheses=KEYS,
+            Step(Q.qnorm2(dq), theta**2, TRIG, N_(r"constant speed $\theta$"), hypotheses=KEYS,
                  lhs_latex=r"\Bigl\|\frac{dq_t}{dt}\Bigr\|^2", rhs_latex=r"\theta^2"),
         ],
-        Twin(r"the weights not divided by $\sin\theta$",
-             [Step(Q.dot(q0, no_div), sp.cos(phi), TRIG, r"angle from $q_0$", hypotheses=KEYS,
+        Twin(N_(r"the weights not divided by $\sin\theta$"),
+             [Step(Q.dot(q0, no_div), sp.cos(phi), TRIG, N_(r"angle from $q_0$"), hypotheses=KEYS,
                    lhs_latex=r"q_0\cdot(\sin(1-t)\theta\, q_0 + \sin t\theta\, q_1)",
                    rhs_latex=r"\cos t\theta")]),
         conclusion=[(Q.dot(q0, slerp_at(phi)), sp.cos(phi), KEYS),
@@ -125,7 +126,7 @@ def _nlerp_same_path():
     inside = sp.Interval.open(0, sp.pi)
     return Claim(
         "prop-nlerp-same-path", "interpolation",
-        "NLERP traces the same arc, not uniformly",
+        N_("NLERP traces the same arc, not uniformly"),
         KEYS_TEX + r",\ N = \|(1-t)q_0 + tq_1\|,\ N^2 = (1-t)^2 + t^2 + 2t(1-t)\cos\theta,\ "
         r"N\cos\varphi = 1 - t + t\cos\theta,\ N\sin\varphi = t\sin\theta,\ \tau(t) = \varphi/\theta"
         r" \implies \frac{(1-t)q_0 + tq_1}{\|(1-t)q_0 + tq_1\|} = q_{\tau(t)}"
@@ -134,29 +135,29 @@ def _nlerp_same_path():
         r"\tau(0) = 0,\ \varphi'(t) = \frac{\sin\theta}{(1-t)^2 + t^2 + 2t(1-t)\cos\theta},\ "
         r"\tau(t) \neq t",
         [
-            Step(Q.qnorm2(lt), n2, TRIG, "the squared norm $N^2$ of the LERP point", hypotheses=KEYS,
+            Step(Q.qnorm2(lt), n2, TRIG, N_("the squared norm $N^2$ of the LERP point"), hypotheses=KEYS,
                  lhs_latex=r"\|(1-t)q_0 + tq_1\|^2", rhs_latex=r"(1-t)^2 + t^2 + 2t(1-t)\cos\theta"),
             Step((cos_phi**2 + sin_phi**2) / N**2, 1, TRIG,
-                 "the point $\\bigl((1 - t + t\\cos\\theta)/N,\\ t\\sin\\theta/N\\bigr)$ is on the unit circle",
+                 N_("the point $\\bigl((1 - t + t\\cos\\theta)/N,\\ t\\sin\\theta/N\\bigr)$ is on the unit circle"),
                  hypotheses=norm,
                  lhs_latex=r"\frac{(1 - t + t\cos\theta)^2 + (t\sin\theta)^2}{N^2}"),
             Step(None, None, "prose",
-                 "so it is $(\\cos\\varphi, \\sin\\varphi)$ for an angle $\\varphi(t)$, in $[0, \\theta]$ "
-                 "as both coordinates are $\\ge 0$ for $t \\in [0, 1]$, $0 < \\theta < \\pi$"),
+                 N_("so it is $(\\cos\\varphi, \\sin\\varphi)$ for an angle $\\varphi(t)$, in $[0, \\theta]$ "
+                 "as both coordinates are $\\ge 0$ for $t \\in [0, 1]$, $0 < \\theta < \\pi$")),
             Step(lt / N, slerp_at(phi), TRIG,
-                 "with $N\\cos\\varphi = 1 - t + t\\cos\\theta$, $N\\sin\\varphi = t\\sin\\theta$: "
-                 "the normalised LERP point is SLERP (3) at the parameter $\\varphi/\\theta$",
+                 N_("with $N\\cos\\varphi = 1 - t + t\\cos\\theta$, $N\\sin\\varphi = t\\sin\\theta$: "
+                 "the normalised LERP point is SLERP (3) at the parameter $\\varphi/\\theta$"),
                  hypotheses=defs, lhs_latex=r"\frac{(1-t)q_0 + tq_1}{N}",
                  rhs_latex=r"\frac{\sin(\theta-\varphi)}{\sin\theta}q_0 + \frac{\sin\varphi}{\sin\theta}q_1"),
-            Step(sp.diff(phi_t, t), speed, TRIG, "the angular speed of normalised LERP",
+            Step(sp.diff(phi_t, t), speed, TRIG, N_("the angular speed of normalised LERP"),
                  lhs_latex=r"\varphi'(t)",
                  rhs_latex=r"\frac{\sin\theta}{(1-t)^2 + t^2 + 2t(1-t)\cos\theta}"),
-            Step(gain, ">0", "inequality", "faster in the middle than at the ends, for every "
-                 "$0 < \\theta < \\pi$", domain=inside,
+            Step(gain, ">0", "inequality", N_("faster in the middle than at the ends, for every "
+                 "$0 < \\theta < \\pi$"), domain=inside,
                  lhs_latex=r"\varphi'(\tfrac12) - \varphi'(0)"),
         ],
-        Twin(r"normalised LERP is uniform: $\varphi'(t) = \theta$",
-             [Step(sp.diff(phi_t, t), theta, TRIG, "angular speed",
+        Twin(N_(r"normalised LERP is uniform: $\varphi'(t) = \theta$"),
+             [Step(sp.diff(phi_t, t), theta, TRIG, N_("angular speed"),
                    lhs_latex=r"\varphi'(t)", rhs_latex=r"\theta")]),
         conclusion=[(Q.qnorm2(L.lerp(q0, q1, t)), n2, KEYS),
                     (((1 - t + t * C) ** 2 + (t * S) ** 2) / N**2, 1, (N**2 - n2, N * Ninv - 1)),
@@ -172,8 +173,8 @@ def _nlerp_same_path():
                              r"\|(1-t)q_0 + tq_1\|": N, r"q_{\tau(t)}": slerp_at(phi),
                              ASSUME: (N**2 - Q.qnorm2(lt),)}),  # N is the norm of the LERP point
         argued=((r"\tau(t) \neq t",
-                 r"if $\tau(t) = t$, then $\varphi = t\theta$ and $\varphi'$ would be constant; the decided "
-                 r"inequality $\varphi'(\tfrac12) > \varphi'(0)$ says it is not"),),
+                 N_(r"if $\tau(t) = t$, then $\varphi = t\theta$ and $\varphi'$ would be constant; the decided "
+                 r"inequality $\varphi'(\tfrac12) > \varphi'(0)$ says it is not")),),
     )
 
 
@@ -184,33 +185,33 @@ def _shortest_arc():
     R_neg = Q.held(R, -q1)
     return Claim(
         "prop-shortest-arc", "interpolation",
-        "The short arc",
+        N_("The short arc"),
         r"q_0\cdot q_1 = \cos\theta \implies R(-q_1) = R(q_1),\ \operatorname{scal}(q_1\bar q_0) = \cos\theta,\ "
         r"\operatorname{scal}(-q_1\bar q_0) = \cos(\pi - \theta);\ "
         r"q_0\cdot q_1\ge 0 \iff \theta\le\pi/2,\ 2\theta\le\pi\le 2\pi - 2\theta;\ "
         r"q_0\cdot q_1 < 0 \iff \theta > \pi/2,\ 2(\pi-\theta) < \pi < 2\theta",
         [
-            Step(R_neg, R(q1), "expand", "the same final orientation",
+            Step(R_neg, R(q1), "expand", N_("the same final orientation"),
                  lhs_latex="R(-q_1)", rhs_latex="R(q_1)"),
             Step(rel[0], Q.dot(q0, q1), "expand",
-                 r"SLERP from $q_0$ to $q_1$ applies the rotation $q_1\bar q_0$, whose scalar part is $q_0\cdot q_1 = \cos\theta$: angle $2\theta$",
+                 N_(r"SLERP from $q_0$ to $q_1$ applies the rotation $q_1\bar q_0$, whose scalar part is $q_0\cdot q_1 = \cos\theta$: angle $2\theta$"),
                  lhs_latex=r"\operatorname{scal}(q_1\bar q_0)", rhs_latex=r"q_0\cdot q_1"),
             Step(rel_neg[0], -Q.dot(q0, q1), "expand",
-                 "with $-q_1$ the scalar part is $-\\cos\\theta = \\cos(\\pi - \\theta)$: the angle is "
-                 "$2(\\pi - \\theta)$",
+                 N_("with $-q_1$ the scalar part is $-\\cos\\theta = \\cos(\\pi - \\theta)$: the angle is "
+                 "$2(\\pi - \\theta)$"),
                  lhs_latex=r"\operatorname{scal}(-q_1\bar q_0)", rhs_latex=r"-q_0\cdot q_1"),
             Step(sp.pi / 2 - (sp.pi - theta), ">0", "inequality",
-                 "for the angle $\\theta \\in [0, \\pi]$ between $q_0$ and $q_1$: where $\\cos\\theta < 0$, "
-                 "$\\pi - \\theta < \\pi/2$, so $2(\\pi - \\theta) < \\pi$",
+                 N_("for the angle $\\theta \\in [0, \\pi]$ between $q_0$ and $q_1$: where $\\cos\\theta < 0$, "
+                 "$\\pi - \\theta < \\pi/2$, so $2(\\pi - \\theta) < \\pi$"),
                  hypotheses=(sp.cos(theta) < 0,), domain=sp.Interval(0, sp.pi),
                  lhs_latex=r"\tfrac\pi2 - (\pi - \theta)"),
             Step(L.rodrigues(vec_r, axis, 2 * theta), L.rodrigues(vec_r, -axis, 2 * sp.pi - 2 * theta),
-                 TRIG, r"the rotation by $2\theta$ about $\mathbf n$ is the rotation by $2\pi - 2\theta$ about $-\mathbf n$",
+                 TRIG, N_(r"the rotation by $2\theta$ about $\mathbf n$ is the rotation by $2\pi - 2\theta$ about $-\mathbf n$"),
                  lhs_latex=r"\operatorname{Rod}(\mathbf r, \mathbf n, 2\theta)",
                  rhs_latex=r"\operatorname{Rod}(\mathbf r, -\mathbf n, 2\pi - 2\theta)"),
         ],
-        Twin(r"$-q_1$ gives the inverse rotation, $R(-q_1) = R(q_1)^{\mathsf T}$",
-             [Step(R(-q1), R(q1).T, "expand", "entrywise", lhs_latex="R(-q_1)",
+        Twin(N_(r"$-q_1$ gives the inverse rotation, $R(-q_1) = R(q_1)^{\mathsf T}$"),
+             [Step(R(-q1), R(q1).T, "expand", N_("entrywise"), lhs_latex="R(-q_1)",
                    rhs_latex=r"R(q_1)^{\mathsf T}")]),
         conclusion=[(R_neg, R(q1)), (rel[0], Q.dot(q0, q1)),
                     (rel_neg[0], sp.cos(sp.pi - theta), (Q.dot(q0, q1) - C,)),

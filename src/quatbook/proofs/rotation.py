@@ -7,6 +7,7 @@ import sympy as sp
 from quatbook.proofs import lecture as L
 from quatbook.proofs import symbolic as Q
 from quatbook.proofs._core import Claim, Step, Twin, chain, claim
+from quatbook.proofs._text import N_
 from quatbook.proofs.notation import Fn
 from quatbook.proofs._guards import Conclusion
 
@@ -41,16 +42,16 @@ def env(**extra):
 def _triple_product():
     return Claim(
         "lem-triple-product", "rotation",
-        "Double cross product",
+        N_("Double cross product"),
         r"\mathbf v_1\times(\mathbf v_2\times\mathbf v_3) = (\mathbf v_1\cdot\mathbf v_3)\mathbf v_2"
         r" - (\mathbf v_1\cdot\mathbf v_2)\mathbf v_3",
         [Step(L.triple_product_lhs(v1, v2, v3), L.triple_product_rhs(v1, v2, v3), "expand",
-              "componentwise",
+              N_("componentwise"),
               lhs_latex=r"\mathbf v_1\times(\mathbf v_2\times\mathbf v_3)",
               rhs_latex=r"(\mathbf v_1\cdot\mathbf v_3)\mathbf v_2 - (\mathbf v_1\cdot\mathbf v_2)\mathbf v_3")],
-        Twin("the cross product treated as associative",
+        Twin(N_("the cross product treated as associative"),
              [Step(L.triple_product_lhs(v1, v2, v3), Q.cross(Q.cross(v1, v2), v3), "expand",
-                   "componentwise",
+                   N_("componentwise"),
                    lhs_latex=r"\mathbf v_1\times(\mathbf v_2\times\mathbf v_3)",
                    rhs_latex=r"(\mathbf v_1\times\mathbf v_2)\times\mathbf v_3")]),
         conclusion=[(L.triple_product_lhs(v1, v2, v3), L.triple_product_rhs(v1, v2, v3))],
@@ -77,7 +78,7 @@ def _rodrigues_chain(sign=1):
         r" + (\mathbf n\times\mathbf r)\sin\theta",
     ]
     return chain(lines, ["expand", "expand"],
-                 [r"$\mathbf r_1 = (\mathbf r\cdot\mathbf n)\mathbf n$, $\mathbf r_2 = \mathbf r - \mathbf r_1$, $\mathbf v = \mathbf n\times\mathbf r_2 = \mathbf n\times\mathbf r$", "collect the terms"], latex=tex)
+                 [N_(r"$\mathbf r_1 = (\mathbf r\cdot\mathbf n)\mathbf n$, $\mathbf r_2 = \mathbf r - \mathbf r_1$, $\mathbf v = \mathbf n\times\mathbf r_2 = \mathbf n\times\mathbf r$"), N_("collect the terms")], latex=tex)
 
 
 @claim("thm-rodrigues", "rotation")
@@ -86,43 +87,43 @@ def _rodrigues():
     rn = Q.dot(r, n)
     rot = L.rodrigues(r, n, theta)
     facts = [
-        Step(Q.dot(r2, n), 0, "Groebner", r"$\mathbf r_2$ is perpendicular to $\mathbf n$", hypotheses=(UNIT_N,),
+        Step(Q.dot(r2, n), 0, "Groebner", N_(r"$\mathbf r_2$ is perpendicular to $\mathbf n$"), hypotheses=(UNIT_N,),
              lhs_latex=r"\mathbf r_2\cdot\mathbf n"),
-        Step(vv, L.rodrigues_v_second_form(r, n), "expand", r"$\mathbf v = \mathbf n\times\mathbf r_2 = \mathbf n\times\mathbf r$",
+        Step(vv, L.rodrigues_v_second_form(r, n), "expand", N_(r"$\mathbf v = \mathbf n\times\mathbf r_2 = \mathbf n\times\mathbf r$"),
              lhs_latex=r"\mathbf n\times\mathbf r_2", rhs_latex=r"\mathbf n\times\mathbf r"),
-        Step(Q.dot(vv, n), 0, "expand", r"$\mathbf v$ is perpendicular to $\mathbf n$",
+        Step(Q.dot(vv, n), 0, "expand", N_(r"$\mathbf v$ is perpendicular to $\mathbf n$"),
              lhs_latex=r"\mathbf v\cdot\mathbf n"),
-        Step(Q.dot(vv, r2), 0, "expand", r"$\mathbf v$ is perpendicular to $\mathbf r_2$",
+        Step(Q.dot(vv, r2), 0, "expand", N_(r"$\mathbf v$ is perpendicular to $\mathbf r_2$"),
              lhs_latex=r"\mathbf v\cdot\mathbf r_2"),
-        Step(Q.dot(vv, vv), Q.dot(r2, r2), "Groebner", r"$\|\mathbf v\| = \|\mathbf r_2\|$", hypotheses=(UNIT_N,),
+        Step(Q.dot(vv, vv), Q.dot(r2, r2), "Groebner", N_(r"$\|\mathbf v\| = \|\mathbf r_2\|$"), hypotheses=(UNIT_N,),
              lhs_latex=r"\mathbf v\cdot\mathbf v", rhs_latex=r"\mathbf r_2\cdot\mathbf r_2"),
         Step(Q.dot(Q.cross(r2, vv), n), Q.dot(r2, r2), "Groebner",
-             "the triple product of $(\\mathbf r_2, \\mathbf v, \\mathbf n)$ is "
-             "$\\|\\mathbf r_2\\|^2$",
+             N_("the triple product of $(\\mathbf r_2, \\mathbf v, \\mathbf n)$ is "
+             "$\\|\\mathbf r_2\\|^2$"),
              hypotheses=(UNIT_N,),
              lhs_latex=r"(\mathbf r_2\times\mathbf v)\cdot\mathbf n",
              rhs_latex=r"\mathbf r_2\cdot\mathbf r_2"),
         Step(Q.dot(r2, r2), tuple(r2), "sum of squares",
-             "$\\mathbf r_2\\cdot\\mathbf r_2 \\ge 0$ (a sum of squares): $(\\mathbf r_2, \\mathbf v, "
+             N_("$\\mathbf r_2\\cdot\\mathbf r_2 \\ge 0$ (a sum of squares): $(\\mathbf r_2, \\mathbf v, "
              "\\mathbf n)$ is positively oriented, $\\mathbf r_2\\cos\\theta + \\mathbf v\\sin\\theta$ "
-             "turns counterclockwise about $\\mathbf n$",
+             "turns counterclockwise about $\\mathbf n$"),
              lhs_latex=r"\mathbf r_2\cdot\mathbf r_2"),
     ]
     closing = [
-        Step(Q.dot(rot, rot), Q.dot(r, r), TRIG, r"the result has the length of $\mathbf r$",
+        Step(Q.dot(rot, rot), Q.dot(r, r), TRIG, N_(r"the result has the length of $\mathbf r$"),
              hypotheses=(UNIT_N,), lhs_latex=r"\mathbf r'\cdot\mathbf r'",
              rhs_latex=r"\mathbf r\cdot\mathbf r"),
-        Step(Q.dot(rot, n), rn, TRIG, "and the same component along the axis",
+        Step(Q.dot(rot, n), rn, TRIG, N_("and the same component along the axis"),
              hypotheses=(UNIT_N,), lhs_latex=r"\mathbf r'\cdot\mathbf n",
              rhs_latex=r"\mathbf r\cdot\mathbf n"),
     ]
     return Claim(
         "thm-rodrigues", "rotation",
-        "Rodrigues' formula",
+        N_("Rodrigues' formula"),
         r"\|\mathbf n\| = 1 \implies \mathbf r' = (1-\cos\theta)(\mathbf r\cdot\mathbf n)\,\mathbf n"
         r" + \mathbf r\cos\theta + (\mathbf n\times\mathbf r)\sin\theta",
         facts + _rodrigues_chain(1) + closing,
-        Twin(r"the perpendicular part turned clockwise, $\mathbf r_2\cos\theta - \mathbf v\sin\theta$",
+        Twin(N_(r"the perpendicular part turned clockwise, $\mathbf r_2\cos\theta - \mathbf v\sin\theta$"),
              _rodrigues_chain(-1), env={r"\mathbf r'": rotated(-1)}),
         env=env(**{r"\mathbf v": L.rodrigues_parts(r, n)[2]}),
         conclusion=[
@@ -171,17 +172,17 @@ def _conjugation_rotation():
     unit = s**2 + Q.dot(v, v) - 1
     sub = tuple(zip([s, *v], [sp.cos(alpha), *(n * sp.sin(alpha))]))
     steps = [
-        Step(lines[0], lines[1], "Groebner", "for a unit quaternion the inverse is the conjugate",
+        Step(lines[0], lines[1], "Groebner", N_("for a unit quaternion the inverse is the conjugate"),
              hypotheses=(unit,), lhs_latex=tex[0], rhs_latex=tex[1]),
-        Step(lines[1], lines[2], "expand", "left product in scalar-vector form",
+        Step(lines[1], lines[2], "expand", N_("left product in scalar-vector form"),
              lhs_latex=tex[1], rhs_latex=tex[2]),
-        Step(lines[2], lines[3], "expand", r"right product; the double cross product for $\mathbf v\times(\mathbf v\times\mathbf r)$",
+        Step(lines[2], lines[3], "expand", N_(r"right product; the double cross product for $\mathbf v\times(\mathbf v\times\mathbf r)$"),
              lhs_latex=tex[2], rhs_latex=tex[3]),
-        Step(lines[3], lines[4], TRIG, r"substitute $s = \cos\alpha$, $\mathbf v = \mathbf n\sin\alpha$ ($\|\mathbf n\| = 1$)", subs=sub,
+        Step(lines[3], lines[4], TRIG, N_(r"substitute $s = \cos\alpha$, $\mathbf v = \mathbf n\sin\alpha$ ($\|\mathbf n\| = 1$)"), subs=sub,
              hypotheses=(UNIT_N,),
              lhs_latex=tex[3], rhs_latex=tex[4]),
-        Step(lines[4], lines[5], TRIG, "double angles", lhs_latex=tex[4], rhs_latex=tex[5]),
-        Step(lines[5], lines[6], "expand", r"Rodrigues' formula with $\theta = 2\alpha$",
+        Step(lines[4], lines[5], TRIG, N_("double angles"), lhs_latex=tex[4], rhs_latex=tex[5]),
+        Step(lines[5], lines[6], "expand", N_(r"Rodrigues' formula with $\theta = 2\alpha$"),
              lhs_latex=tex[5], rhs_latex=tex[6]),
     ]
     printed = L.conjugation_line_printed(s, v, r)
@@ -191,18 +192,18 @@ def _conjugation_rotation():
     read_tex = (r"\bigl(0,\ (s^2-\mathbf v\cdot\mathbf v)(1, 1, 1) + 2(\mathbf v\cdot\mathbf r)\mathbf v"
                 r" + 2s(\mathbf v\times\mathbf r)\bigr)")
     twin_steps = steps[:2] + [
-        Step(lines[2], printed, "expand", "the line as printed (number added to each component)",
+        Step(lines[2], printed, "expand", N_("the line as printed (number added to each component)"),
              lhs_latex=tex[2], rhs_latex=read_tex)]
     return Claim(
         "thm-conjugation-rotation", "rotation",
-        "Unit quaternions rotate",
+        N_("Unit quaternions rotate"),
         r"q = (\cos\alpha, \mathbf n\sin\alpha),\ \|\mathbf n\| = 1 \implies "
         r"q\,\mathbf r\,\bar q = \bigl(0,\ (1-\cos2\alpha)(\mathbf r\cdot\mathbf n)\mathbf n"
         r" + \mathbf r\cos2\alpha + (\mathbf n\times\mathbf r)\sin2\alpha\bigr)",
         steps,
-        Twin(r"the lecture's middle line, without the factor $\mathbf r$ after $s^2 - \mathbf v\cdot\mathbf v$", twin_steps,
+        Twin(N_(r"the lecture's middle line, without the factor $\mathbf r$ after $s^2 - \mathbf v\cdot\mathbf v$"), twin_steps,
              source="lecture",
-             where=r"slide 'Rotace ve 3D' (line 121), the derivation of $q\,\mathbf r\,\bar q$",
+             where=N_(r"slide 'Rotace ve 3D' (line 121), the derivation of $q\,\mathbf r\,\bar q$"),
              printed=r"(s,\mathbf v)(0,\mathbf r)(s,\mathbf v)^{-1} = " + printed_tex,
              corrected=r"\|(s,\mathbf v)\| = 1 \implies (s,\mathbf v)(0,\mathbf r)(s,\mathbf v)^{-1} = " + tex[3]),
         conclusion=[(lines[0].xreplace(dict(sub)), lines[6], (UNIT_N,))],
@@ -224,29 +225,29 @@ def _nonunit_rotation():
     tex = [r"p\,\mathbf r\,p^{-1}", r"p\,\mathbf r\,\frac{\bar p}{\|p\|^2}",
            r"\frac{p}{\|p\|}\,\mathbf r\,\frac{\bar p}{\|p\|}"]
     steps = [
-        Step(lines[0], lines[1], "Groebner", r"$p^{-1} = \bar p/\|p\|^2$", hypotheses=hyp,
+        Step(lines[0], lines[1], "Groebner", N_(r"$p^{-1} = \bar p/\|p\|^2$"), hypotheses=hyp,
              lhs_latex=tex[0], rhs_latex=tex[1]),
-        Step(lines[1], lines[2], "expand", "split the real factor",
+        Step(lines[1], lines[2], "expand", N_("split the real factor"),
              lhs_latex=tex[1], rhs_latex=tex[2]),
-        Step(lines[2], good, "expand", r"with $q = p/\|p\|$, $\bar q = \bar p/\|p\|$",
+        Step(lines[2], good, "expand", N_(r"with $q = p/\|p\|$, $\bar q = \bar p/\|p\|$"),
              lhs_latex=tex[2], rhs_latex=r"q\,\mathbf r\,\bar q"),
         Step(Q.qnorm2(q), Q.qnorm2(p) / nu**2, "expand",
-             "$\\|q\\|^2 = \\|p\\|^2/\\|p\\|^2$: $q$ is a unit quaternion",
+             N_("$\\|q\\|^2 = \\|p\\|^2/\\|p\\|^2$: $q$ is a unit quaternion"),
              lhs_latex=r"\|q\|^2", rhs_latex=r"\frac{p\bar p}{\|p\|^2}"),
     ]
     return Claim(
         "prop-nonunit-rotation", "rotation",
-        "Rotation by a non-unit quaternion",
+        N_("Rotation by a non-unit quaternion"),
         r"\|p\|^2 = p\bar p,\ q = \frac{p}{\|p\|} \implies p\,\mathbf r\,p^{-1} = p\,\mathbf r\,"
         r"\frac{\bar p}{\|p\|^2} = \frac{p}{\|p\|}\,\mathbf r\,\frac{\bar p}{\|p\|} = q\,\mathbf r\,\bar q,\ "
         r"\|q\| = 1",
         steps,
-        Twin(r"the lecture's $q = \bar p/\|p\|$ after formula (2)",
-             steps[:2] + [Step(lines[2], bad, "expand", r"with $q = \bar p/\|p\|$ as printed",
+        Twin(N_(r"the lecture's $q = \bar p/\|p\|$ after formula (2)"),
+             steps[:2] + [Step(lines[2], bad, "expand", N_(r"with $q = \bar p/\|p\|$ as printed"),
                                lhs_latex=tex[2], rhs_latex=r"q\,\mathbf r\,\bar q")],
              env={"q": printed_q},
              source="lecture",
-             where="slide '3D rotace pomocí kvaternionů', formula (2) (lines 101 and 161)",
+             where=N_("slide '3D rotace pomocí kvaternionů', formula (2) (lines 101 and 161)"),
              printed=r"p\mathbf r p^{-1} = \dots = q\mathbf r\bar q,\ \text{kde } q = \frac{\bar p}{\|p\|}",
              corrected=r"q = \frac{p}{\|p\|}"),
         conclusion=[(lines[0], good, hyp), (Q.qnorm2(p / nu), 1, hyp)],
@@ -273,29 +274,29 @@ def _x_to_y():
     angle = (sp.cos(phi) - sp.sqrt(2) * w, sp.sin(phi) - sp.sqrt(2) * x)  # the witness φ
     return Claim(
         "prop-x-to-y", "rotation",
-        "All unit quaternions taking $\\mathbf e_x$ to $\\mathbf e_y$",
+        N_("All unit quaternions taking $\\mathbf e_x$ to $\\mathbf e_y$"),
         r"q = (s, (x, y, z)),\ \|q\| = 1,\ q\,\mathbf i\,\bar q = \mathbf j \iff x = y,\ z = s;\ "
         r"\|q\| = 1,\ q\,\mathbf i\,\bar q = \mathbf j \iff q = q_\varphi = \tfrac{1}{\sqrt 2}\,\bigl(\cos\varphi,"
         r"\ (\sin\varphi,\ \sin\varphi,\ \cos\varphi)\bigr)",
         [
-            Step(Q.qnorm2(fam), 1, TRIG, "every member is a unit", lhs_latex=r"\|q_\varphi\|^2"),
-            Step(Q.hopf(fam), J, TRIG, r"and takes $\mathbf i$ to $\mathbf j$", lhs_latex=r"q_\varphi\mathbf i\bar q_\varphi",
+            Step(Q.qnorm2(fam), 1, TRIG, N_("every member is a unit"), lhs_latex=r"\|q_\varphi\|^2"),
+            Step(Q.hopf(fam), J, TRIG, N_(r"and takes $\mathbf i$ to $\mathbf j$"), lhs_latex=r"q_\varphi\mathbf i\bar q_\varphi",
                  rhs_latex=r"\mathbf j"),
-            Step(squares, 0, "Groebner", "completeness: this sum of squares lies in the ideal",
+            Step(squares, 0, "Groebner", N_("completeness: this sum of squares lies in the ideal"),
                  hypotheses=tuple(eqs), rhs_latex="0 \\pmod{" + gens + "}"),
-            Step(squares, (w - z, x - y), "sum of squares", "so over $\\mathbb R$, $w = z$ and $x = y$"),
+            Step(squares, (w - z, x - y), "sum of squares", N_("so over $\\mathbb R$, $w = z$ and $x = y$")),
             Step(2 * w**2 + 2 * x**2, 1, "Groebner",
-                 "then $(\\sqrt2 w, \\sqrt2 x)$ lies on the unit circle",
+                 N_("then $(\\sqrt2 w, \\sqrt2 x)$ lies on the unit circle"),
                  hypotheses=tuple(eqs) + (w - z, x - y),
                  rhs_latex="1 \\pmod{" + gens[:-7] + r",\ w - z,\ x - y\rangle}"),
-            Step(None, None, "prose", "every point of the unit circle is $(\\cos\\varphi, "
-                 "\\sin\\varphi)$ for some angle $\\varphi$ (its $\\operatorname{atan2}$)"),
-            Step(fam, q, TRIG, "with $\\cos\\varphi = \\sqrt2 w$, $\\sin\\varphi = \\sqrt2 x$: "
-                 "$q$ is the member $\\varphi$", hypotheses=(w - z, x - y) + angle,
+            Step(None, None, "prose", N_("every point of the unit circle is $(\\cos\\varphi, "
+                 "\\sin\\varphi)$ for some angle $\\varphi$ (its $\\operatorname{atan2}$)")),
+            Step(fam, q, TRIG, N_("with $\\cos\\varphi = \\sqrt2 w$, $\\sin\\varphi = \\sqrt2 x$: "
+                 "$q$ is the member $\\varphi$"), hypotheses=(w - z, x - y) + angle,
                  lhs_latex=r"q_\varphi", rhs_latex="q"),
         ],
-        Twin(r"a sign slip in the family: $(\cos\varphi, \sin\varphi, -\sin\varphi, \cos\varphi)/\sqrt2$",
-             [Step(Q.hopf(wrong), J, TRIG, r"takes $\mathbf i$ to $\mathbf j$", lhs_latex=r"q_\varphi\mathbf i\bar q_\varphi",
+        Twin(N_(r"a sign slip in the family: $(\cos\varphi, \sin\varphi, -\sin\varphi, \cos\varphi)/\sqrt2$"),
+             [Step(Q.hopf(wrong), J, TRIG, N_(r"takes $\mathbf i$ to $\mathbf j$"), lhs_latex=r"q_\varphi\mathbf i\bar q_\varphi",
                    rhs_latex=r"\mathbf j")], env={r"q_\varphi": wrong}),
         conclusion=[(Q.qnorm2(x_to_y_family(phi)), 1), (Q.hopf(x_to_y_family(phi)), J),
                     ((w - z) ** 2 + (x - y) ** 2, 0, tuple(eqs)),

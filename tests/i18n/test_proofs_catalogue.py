@@ -1,0 +1,236 @@
+"""The theorem ledger in Czech: the catalogue ``quatbook/locale/cs/LC_MESSAGES/proofs.po`` (domain "proofs").
+
+The ledger keeps its English text and checks the math of a reason on it (quatbook.proofs.reasons); the
+text is translated where it is shown (quatbook.proofs._text.tr). So a Czech reason must keep exactly the
+``$...$`` pieces of its English, byte for byte: then what the Czech page shows is what was checked.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import importlib.util
+import re
+import shutil
+from pathlib import Path
+
+import pytest
+from babel.messages.pofile import read_po, write_po
+
+from quatbook import i18n, proofs
+from quatbook.proofs import _render
+from quatbook.proofs._text import Message, tr
+
+ROOT = Path(__file__).resolve().parents[2]
+PO = ROOT / "src" / "quatbook" / "locale" / "cs" / "LC_MESSAGES" / "proofs.po"
+_spec = importlib.util.spec_from_file_location("catalogues", ROOT / "tools" / "catalogues.py")
+catalogues = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(catalogues)
+
+#: one inline formula of a reason (``\$`` is a dollar sign, not a delimiter)
+MATH = re.compile(r"(?<!\\)\$.+?(?<!\\)\$", re.S)
+
+
+@pytest.fixture
+def czech():
+    i18n.set_language("cs")
+    try:
+        yield
+    finally:
+        i18n._chosen = None
+
+
+def _messages():
+    with PO.open("rb") as handle:
+        return [m for m in read_po(handle) if m.id]
+
+
+def _forms(message):
+    return [message.string] if isinstance(message.id, str) else list(message.string)
+
+
+def _english(message):
+    return message.id if isinstance(message.id, str) else message.id[-1]
+
+
+# ------------------------------------------------------------------ (a), (b): the catalogue itself
+
+
+def test_catalogue_is_complete_in_sync_with_the_source_and_compiled():
+    """Every entry translated, none fuzzy or obsolete, formulas and fields kept; every ``_``/``N_``/``ngettext``
+    string of src/quatbook/proofs/ in it and none that the source lost (babel's extraction); the ``.mo``
+    is the ``.po`` compiled (in memory, with babel)."""
+    assert catalogues.package_problems("proofs") == []
+    assert PO.with_suffix(".mo").read_bytes() == catalogues.mo_bytes(PO)
+
+
+def test_extraction_finds_exactly_the_catalogue():
+    want = {m.id if isinstance(m.id, str) else m.id[0] for m in catalogues.package_template("proofs") if m.id}
+    have = {m.id if isinstance(m.id, str) else m.id[0] for m in _messages()}
+    assert want - have == set(), "in the source, not in the catalogue"
+    assert have - want == set(), "in the catalogue, no longer in the source"
+    assert len(have) > 300  # titles, reasons, twins, limits, table words
+
+
+def test_czech_keeps_every_formula_byte_for_byte():
+    """Not only the same formulas up to spacing (tools/catalogues.markup): the very same characters, so
+    that the ledger's check of a reason's math (proofs.reasons) holds for the Czech text as it is."""
+    for message in _messages():
+        want = sorted(MATH.findall(_english(message)))
+        for form in _forms(message):
+            assert sorted(MATH.findall(form)) == want, (message.id, form)
+            assert form.count("$") % 2 == 0 and len(_render.reason_parts(form)) >= 1
+
+
+def test_every_text_the_ledger_shows_is_in_the_catalogue():
+    """Every claim's title, reasons (claim and twin), twin description, limits and prose arguments, and the
+    errata's places and checks, are messages of the catalogue: nothing the ledger shows stays English."""
+    have = {m.id for m in _messages() if isinstance(m.id, str)}
+    shown = []
+    for label in proofs.labels():
+        c = proofs.get_claim(label)
+        shown += [c.title, c.twin.description, c.limits, c.twin.where or ""]
+        shown += [s.reason for s in c.steps + c.twin.steps]
+        shown += [why for _, why in c.argued]
+    for e in proofs.errata():
+        shown.append(e["where"])
+        shown += [e["check"].template, *(f for f in e["check"].fields.values())] if isinstance(
+            e["check"], Message) else [e["check"]]
+    missing = sorted({t for t in shown if t and t not in have})
+    assert missing == []
+
+
+# ---------------------------------------------------------------------- (c): what a reader sees
+
+
+def test_a_czech_reason_passes_the_ledgers_own_check_of_its_math():
+    from quatbook.proofs.reasons import reason_problems
+
+    with PO.open("rb") as handle:
+        czech = {m.id: m.string for m in read_po(handle) if m.id and isinstance(m.id, str)}
+    for label in ("thm-conjugation-rotation", "prop-polar-form"):
+        c = proofs.get_claim(label)
+        steps = [dataclasses.replace(s, reason=czech[s.reason]) if s.reason else s for s in c.steps]
+        translated = dataclasses.replace(c, steps=steps)
+        assert [s.reason for s in translated.steps] != [s.reason for s in c.steps]
+        assert reason_problems(translated) == reason_problems(c) == []
+
+
+def test_a_ledger_table_in_czech_and_in_english_unchanged(czech):
+    i18n._chosen = None
+    english = proofs.show("prop-noncommutative")._repr_html_(), proofs.show_twin("prop-noncommutative")._repr_html_()
+    english_latex = proofs.show("prop-noncommutative")._repr_latex_()
+    i18n.set_language("cs")
+    shown = proofs.show("prop-noncommutative")
+    html = shown._repr_html_()
+    assert "Strojová kontrola: Násobení kvaternionů není komutativní" in html
+    for heading in ("Krok", "Vzorec", "Kontrola a zdůvodnění"):
+        assert f">{heading}</th>" in html
+    assert "Machine check" not in html and ">Step</th>" not in html
+    assert "Strojová kontrola: " in shown._repr_latex_()
+    twin = proofs.show_twin("prop-noncommutative")._repr_html_()
+    assert "Negativní dvojník tvrzení" in twin and "Zamítnuto" in twin
+    # the reason of every row is the catalogue's Czech, its formulas unchanged
+    c = proofs.get_claim("prop-noncommutative")
+    for s in c.steps:
+        if s.reason and re.search(r"[a-z]{3}", MATH.sub("", s.reason)):
+            assert _render._prose_html(tr(s.reason)) in html and tr(s.reason) != s.reason
+    i18n.set_language("en")
+    assert (proofs.show("prop-noncommutative")._repr_html_(),
+            proofs.show_twin("prop-noncommutative")._repr_html_()) == english
+    assert proofs.show("prop-noncommutative")._repr_latex_() == english_latex
+
+
+def test_the_errata_page_in_czech(czech):
+    html = proofs.show_errata()._repr_html_()
+    assert "5 vzorců přednášky, které v otištěné podobě neplatí" in html
+    assert "<dt>otištěno</dt>" in html and "<dt>opraveno</dt>" in html
+    assert "slajd „Kvaterniony - definice“" in html
+    assert " [roznásobení]" in html or " [goniometrická substituce]" in html  # a twin's reason and method
+
+
+def test_czech_plural_forms(czech):
+    from quatbook.proofs._text import ngettext
+
+    forms = [ngettext("{n} step", "{n} steps", n).format(n=n) for n in (1, 3, 5)]
+    assert forms == ["1 krok", "3 kroky", "5 kroků"]
+
+
+def test_a_failed_claim_is_reported_in_czech(czech, monkeypatch):
+    import sympy as sp
+
+    from quatbook.proofs import _core
+
+    x = sp.Symbol("x")
+
+    def builder():
+        return _core.Claim("thm-test-i18n", "algebra", "t", "x = x", [_core.Step(x**2, x * (x + 1), reason="r")],
+                           _core.Twin("w", [_core.Step(x, x + 1)]))
+
+    monkeypatch.setitem(_core._BUILDERS, "thm-test-i18n", ("algebra", builder))
+    with pytest.raises(proofs.ClaimFailed, match=r"^Tvrzení 'thm-test-i18n'"):
+        proofs.show("thm-test-i18n")
+
+
+# -------------------------------------------------------------- (d): the check can fail
+
+
+def _copy(tmp_path) -> Path:
+    copy = tmp_path / "proofs.po"
+    shutil.copy(PO, copy)
+    return copy
+
+
+def _edit(po: Path, edit) -> None:
+    with po.open("rb") as handle:
+        catalog = read_po(handle)
+    edit(catalog)
+    with po.open("wb") as handle:
+        write_po(handle, catalog, width=110, include_lineno=False)
+
+
+def _first_reason(catalog):
+    return next(m for m in catalog if m.id and isinstance(m.id, str) and MATH.search(m.id)
+                and re.search(r"[a-z]{4}", MATH.sub("", m.id)))
+
+
+def test_an_emptied_entry_is_rejected(tmp_path):
+    po = _copy(tmp_path)
+    assert catalogues.problems(po, fields_kept=True) == []
+
+    def empty(catalog):
+        _first_reason(catalog).string = ""
+
+    _edit(po, empty)
+    found = catalogues.problems(po, fields_kept=True)
+    assert len(found) == 1 and "untranslated" in found[0]
+    assert catalogues.mo_bytes(po) != PO.with_suffix(".mo").read_bytes()  # and the .mo is stale
+
+
+def test_a_fuzzy_entry_is_rejected(tmp_path):
+    po = _copy(tmp_path)
+
+    def fuzzy(catalog):
+        _first_reason(catalog).flags.add("fuzzy")
+
+    _edit(po, fuzzy)
+    found = catalogues.problems(po, fields_kept=True)
+    assert len(found) == 1 and "fuzzy" in found[0]
+
+
+def test_a_changed_formula_or_field_is_rejected(tmp_path):
+    po = _copy(tmp_path)
+
+    def change(catalog):
+        m = _first_reason(catalog)
+        m.string = MATH.sub(lambda f: f.group(0)[:-1] + " + 1$", m.string, count=1)
+        field = next(m for m in catalog if m.id == "Machine check: {title}")
+        field.string = "Strojová kontrola: {nazev}"
+
+    _edit(po, change)
+    found = catalogues.problems(po, fields_kept=True)
+    assert any("formulas" in f for f in found) and any("fields" in f for f in found)
+    # and the byte-for-byte test above would reject the changed formula too
+    with po.open("rb") as handle:
+        bad = [m for m in read_po(handle) if m.id and isinstance(m.id, str)
+               and sorted(MATH.findall(m.id)) != sorted(MATH.findall(m.string))]
+    assert len(bad) == 1
