@@ -87,6 +87,7 @@ from typing import Callable
 
 from . import _render
 from ._render import default_output_dir, default_url_prefix, scene_html
+from ._text import scene_stem, tr, tr_legend
 
 __all__ = ["Scene", "SCENES", "get_scene", "write_scene", "write_all", "scene_output",
            "show_scene", "SceneOutput"]
@@ -188,17 +189,18 @@ def write_scene(name, output_dir=None):
     out.mkdir(parents=True, exist_ok=True)
     assets = write_player_assets(out)
     files = {"viewer": assets[_render.VIEWER_NAME]} if _render.VIEWER_NAME in assets else {}
+    stem = scene_stem(name)  # the language's own files: a picture's labels are drawn in it
     if scene.kind == "explorable":
-        files["png"], files["states"] = write_explorable(scene.builder(), out, name=name)
+        files["png"], files["states"] = write_explorable(scene.builder(), out, name=stem)
     elif scene.kind == "animation":
         from .animation import write_animation
 
-        files["png"], files["gif"] = write_animation(scene.builder, out / f"{name}.png",
-                                                     out / f"{name}.gif")
+        files["png"], files["gif"] = write_animation(scene.builder, out / f"{stem}.png",
+                                                     out / f"{stem}.gif")
     else:
         plotter = scene.builder()
         files["png"], files["scene"] = _render.write_scene_files(
-            plotter, out / f"{name}.png", out / f"{name}{_render.SCENE_SUFFIX}")
+            plotter, out / f"{stem}.png", out / f"{stem}{_render.SCENE_SUFFIX}")
     return files
 
 
@@ -227,14 +229,15 @@ class SceneOutput:
 
     def html(self) -> str:
         """The figure's HTML (see the module docstring)."""
+        stem, alt, legend = scene_stem(self.scene.name), tr(self.scene.alt), tr_legend(self.scene.legend)
         if self.scene.kind == "explorable":
             from .explorable import explorable_html
 
-            return explorable_html(self.scene.builder(), self.scene.alt, self.url_prefix,
-                                   legend=self.scene.legend, name=self.scene.name)
+            return explorable_html(self.scene.builder(), alt, self.url_prefix, legend=legend,
+                                   name=self.scene.name, stem=stem)
         animation = self.scene.kind == "animation"
-        return scene_html(self.scene.name, self.scene.alt, self.url_prefix,
-                          legend=self.scene.legend, interactive=not animation,
+        return scene_html(self.scene.name, alt, self.url_prefix, stem=stem,
+                          legend=legend, interactive=not animation,
                           media="gif" if animation else "png")
 
     def _repr_mimebundle_(self, include=None, exclude=None):
@@ -242,7 +245,7 @@ class SceneOutput:
         return {
             "text/html": self.html(),
             "image/png": base64.b64encode(png).decode("ascii"),
-            "text/plain": self.scene.alt,
+            "text/plain": tr(self.scene.alt),
         }
 
     def __repr__(self):

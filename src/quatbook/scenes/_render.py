@@ -31,6 +31,8 @@ os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 import pyvista as pv  # noqa: E402
 from vtkmodules.vtkCommonCore import VTK_FONT_FILE  # noqa: E402
 
+from ._text import _  # noqa: E402
+
 __all__ = [
     "PALETTE",
     "WINDOW_SIZE",
@@ -312,10 +314,19 @@ SCENE_SUFFIX = ".scene.json.gz"
 _TOGGLE = (
     "(function(b){var s=b.closest('.quatbook-scene'),f=s.querySelector('iframe'),"
     "i=s.querySelector('img');if(f.hidden){if(!f.src){f.src=f.dataset.src;}"
-    "f.hidden=false;i.hidden=true;b.textContent='Show the picture';"
+    "f.hidden=false;i.hidden=true;b.textContent='{show}';"
     "b.setAttribute('aria-pressed','true');}else{f.hidden=true;i.hidden=false;"
-    "b.textContent='Rotate in 3D';b.setAttribute('aria-pressed','false');}})(this)"
+    "b.textContent='{rotate}';b.setAttribute('aria-pressed','false');}})(this)"
 )
+
+
+def _toggle() -> str:
+    """The button's click handler, its two texts in the language in use (no quote in them)."""
+    texts = {"show": _("Show the picture"), "rotate": _("Rotate in 3D")}
+    code = _TOGGLE
+    for key, text in texts.items():
+        code = code.replace("{" + key + "}", text.replace("\\", "").replace("'", "’"))
+    return code
 
 
 def _legend_html(legend):
@@ -328,7 +339,7 @@ def _legend_html(legend):
     return "".join(items)
 
 
-def scene_html(name, alt, url_prefix, *, legend=(), interactive=True, media="png"):
+def scene_html(name, alt, url_prefix, *, legend=(), interactive=True, media="png", stem=None):
     """The HTML of one scene: static picture, and the interactive view on demand.
 
     Parameters
@@ -346,6 +357,9 @@ def scene_html(name, alt, url_prefix, *, legend=(), interactive=True, media="png
         Whether there is a ``.scene.json.gz`` and a "Rotate in 3D" button.
     media : {"png", "gif"}, optional
         The picture's file type.
+    stem : str, optional
+        The files' stem (default `name`; ``<name>.<lang>`` in an edition other than English, see
+        :func:`quatbook.scenes._text.scene_stem`).
 
     Returns
     -------
@@ -362,7 +376,8 @@ def scene_html(name, alt, url_prefix, *, legend=(), interactive=True, media="png
     True
     """
     esc_alt = html.escape(alt, quote=True)
-    src = f"{url_prefix}{name}.{media}"
+    stem = stem or name
+    src = f"{url_prefix}{stem}.{media}"
     width, height = WINDOW_SIZE
     parts = [
         _STYLE,
@@ -371,15 +386,15 @@ def scene_html(name, alt, url_prefix, *, legend=(), interactive=True, media="png
     ]
     bar = []
     if interactive:
-        viewer = f"{url_prefix}{VIEWER_NAME}?scene={name}{SCENE_SUFFIX}"
-        parts.append(
-            f'<iframe hidden data-src="{viewer}" title="Interactive 3D view: {esc_alt}"></iframe>'
-        )
+        viewer = f"{url_prefix}{VIEWER_NAME}?scene={stem}{SCENE_SUFFIX}"
+        title = html.escape(_("Interactive 3D view: {alt}"), quote=True).format(alt=esc_alt)
+        parts.append(f'<iframe hidden data-src="{viewer}" title="{title}"></iframe>')
         bar.append(
-            f'<button type="button" aria-pressed="false" onclick="{html.escape(_TOGGLE)}">'
-            "Rotate in 3D</button>"
+            f'<button type="button" aria-pressed="false" onclick="{html.escape(_toggle())}">'
+            + html.escape(_("Rotate in 3D")) + "</button>"
         )
-        bar.append(f'<a href="{viewer}" target="_blank" rel="noopener">Full window</a>')
+        bar.append(f'<a href="{viewer}" target="_blank" rel="noopener">' + html.escape(_("Full window"))
+                   + "</a>")
     if legend:
         bar.append(_legend_html(legend))
     if bar:

@@ -19,6 +19,7 @@ import pyvista as pv
 
 import quatbook as qb
 
+from ._text import N_, _
 from ._render import PALETTE, WINDOW_SIZE, add_body, body_parts, polyline
 
 __all__ = ["E0", "E1", "Q0", "Q1", "N_FRAMES", "GIF_SIZE", "LEGEND", "paths", "SideBySide",
@@ -40,9 +41,9 @@ NOSE = np.array([0.6, 0.0, 0.0])
 NEAR_WHITE = 245
 
 LEGEND = (
-    ("left: SLERP", PALETTE["blue"]),
-    ("right: Euler angles interpolated linearly", PALETTE["vermillion"]),
-    ("target pose (faded)", PALETTE["grey"]),
+    (N_("left: SLERP"), PALETTE["blue"]),
+    (N_("right: Euler angles interpolated linearly"), PALETTE["vermillion"]),
+    (N_("target pose (faded)"), PALETTE["grey"]),
 )
 
 
@@ -109,7 +110,7 @@ class SideBySide:
             self.plotter.enable_anti_aliasing("ssaa")
         self.bodies = {}
         for column, key, title, color in ((0, "slerp", "SLERP", PALETTE["blue"]),
-                                          (1, "euler", "Euler angles, linear",
+                                          (1, "euler", _("Euler angles, linear"),
                                            PALETTE["vermillion"])):
             self.plotter.subplot(0, column)
             self.plotter.set_background("white")
@@ -238,12 +239,12 @@ def explorable_animation():
     """
     from .explorable import Explorable, Parameter
 
-    params = [Parameter("t", "t: time", EXPLORE_T, 0.5, unit="", symbol="t", play=True)]
+    params = [Parameter("t", _("t: time"), EXPLORE_T, 0.5, unit="", symbol="t", play=True)]
     ex = Explorable("animation-slerp-vs-euler", params,
                     camera=[tuple(8.0 * _VIEW), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)], zoom=1.4)
     grey = {"fuselage": PALETTE["grey"], "wings": PALETTE["grey"], "fin": PALETTE["grey"]}
     colours = {"slerp": PALETTE["blue"], "euler": PALETTE["vermillion"]}
-    titles = {"slerp": "SLERP", "euler": "Euler angles, linear"}
+    titles = {"slerp": "SLERP", "euler": _("Euler angles, linear")}
     for key, offset in PANEL_OFFSETS.items():
         ex.transform(key, (lambda key, offset: lambda t: np.hstack(
             [qb.as_matrix(orientation(key, t)), offset[:, None]]))(key, offset), depends=("t",))
@@ -273,16 +274,16 @@ def explorable_animation():
     def turned(key):
         return lambda: (grid, np.degrees(qb.angle_between(orientation(key, grid), start)))
 
-    ex.plot("turned", title="angle from the start pose", xlabel="t", ylabel="degrees",
+    ex.plot("turned", title=_("angle from the start pose"), xlabel="t", ylabel=_("degrees"),
             xlim=(0, 1), ylim=(0, 180), xticks=(0, 0.5, 1), yticks=(0, 90, 180),
             series=[("SLERP", PALETTE["blue"], turned("slerp"), (), "line"),
-                    ("Euler angles, linear", PALETTE["vermillion"], turned("euler"), (), "line"),
-                    ("now", PALETTE["grey"], lambda t: ([t, t], [0, 180]), ("t",), "dash")])
+                    (_("Euler angles, linear"), PALETTE["vermillion"], turned("euler"), (), "line"),
+                    (_("now"), PALETTE["grey"], lambda t: ([t, t], [0, 180]), ("t",), "dash")])
 
     def message(t):
         a, b = (np.degrees(qb.angle_between(orientation(k, t), start)) for k in ("slerp", "euler"))
-        return (f"t = {t:g}: SLERP has turned the body {a:.0f}° from the start pose, the Euler-angle "
-                f"motion {b:.0f}°.")
+        return _("t = {t:g}: SLERP has turned the body {a:.0f}° from the start pose, the Euler-angle "
+                 "motion {b:.0f}°.").format(t=t, a=a, b=b)
 
     ex.message(message, depends=("t",))
     return ex

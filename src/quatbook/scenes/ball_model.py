@@ -23,6 +23,7 @@ import numpy as np
 
 import quatbook as qb
 
+from ._text import N_, _, ngettext
 from ._render import PALETTE, add_label, add_points, add_polyline, new_plotter
 from .double_cover import BELT_STAGES, belt_motion
 
@@ -35,11 +36,18 @@ BALL_GRID = (7.6, 7.4)
 _JUMP = np.pi
 
 LEGEND = (
-    ("a loop of rotations: the frames of the belt from wall to plate", PALETTE["vermillion"]),
-    ("where it leaves the ball and comes back in at the opposite point", PALETTE["black"]),
-    ("the ball of radius π (its opposite boundary points are one rotation)", PALETTE["light"]),
+    (N_("a loop of rotations: the frames of the belt from wall to plate"), PALETTE["vermillion"]),
+    (N_("where it leaves the ball and comes back in at the opposite point"), PALETTE["black"]),
+    (N_("the ball of radius π (its opposite boundary points are one rotation)"), PALETTE["light"]),
 )
 
+
+
+def _crossings_text(n, none_word=None):
+    """``"1 crossing"``, ``"2 crossings"``; ``none_word=0`` says "no crossing" for none."""
+    if n == 0 and none_word is not None:
+        return _("no crossing")
+    return ngettext("{n} crossing", "{n} crossings", n).format(n=n)
 
 def ball_point(q):
     """The point ``θ n`` of the ball of radius π for the rotation of the unit quaternion `q`.
@@ -141,8 +149,8 @@ def build_ball_model(stages=BELT_STAGES):
         for col, s in enumerate(stages):
             shift = np.array([col * dx, 0.0, -row * dz])
             pts = add_ball_loop(p, turn, s, shift, f"ball-{row}-{col}")
-            add_label(p, shift + np.array([0.6, 0.0, -4.1]), f"{crossings(pts)} crossing"
-                      + ("" if crossings(pts) == 1 else "s"), PALETTE["black"], font_size=20)
+            add_label(p, shift + np.array([0.6, 0.0, -4.1]), _crossings_text(crossings(pts)),
+                      PALETTE["black"], font_size=20)
         add_label(p, np.array([-4.2, 0.0, -row * dz + 3.0]), text, PALETTE["black"], font_size=24)
     for col, s in enumerate(stages):
         add_label(p, np.array([col * dx, 0.0, 4.0]), f"λ = {s:g}", PALETTE["black"], font_size=22)
@@ -179,7 +187,7 @@ def explorable_belt_trick():
     from .double_cover import _ribbon, belt_shape
     from .explorable import Explorable, Parameter
 
-    params = [Parameter("lam", "λ: stage of the trick", EXPLORE_LAMBDA, 0.0, unit="", symbol="λ",
+    params = [Parameter("lam", _("λ: stage of the trick"), EXPLORE_LAMBDA, 0.0, unit="", symbol="λ",
                         play=True)]
     ex = Explorable("belt-trick-explore", params,
                     camera=[(4.3, -26.0, 8.0), (4.3, 0.0, -2.3), (0.0, 0.0, 1.0)], zoom=2.1)
@@ -249,17 +257,16 @@ def explorable_belt_trick():
         ex.value(f"plate-{tag}", (lambda shape: lambda lam: shape(lam)["plate"])(shape),
                  depends=("lam",))
         ex.label(f"ball-title-{tag}", (lambda centre: lambda: (
-            centre + np.array([0.0, 0.0, np.pi * _BALL_SCALE + 0.45]), "its loop in the ball"))(centre),
+            centre + np.array([0.0, 0.0, np.pi * _BALL_SCALE + 0.45]), _("its loop in the ball")))(centre),
             PALETTE["black"], font_size=20)
 
     def message(lam):
         c360, c720 = (crossings(ball_loop(t, lam)) for t in (2 * np.pi, 4 * np.pi))
-        word = {0: "no crossing", 1: "1 crossing", 2: "2 crossings"}
-        end = (" The 720° belt lies flat; the 360° belt is twisted once, the other way."
-               if lam == 1.0 else " Both belts are twisted, once and twice." if lam == 0.0 else "")
-        return (f"λ = {lam:g}: both plates carried along the same path, not turned. "
-                f"360° belt: {word.get(c360, f'{c360} crossings')}; 720° belt: "
-                f"{word.get(c720, f'{c720} crossings')}.{end}")
+        end = (" " + _("The 720° belt lies flat; the 360° belt is twisted once, the other way.")
+               if lam == 1.0 else " " + _("Both belts are twisted, once and twice.") if lam == 0.0 else "")
+        return _("λ = {lam:g}: both plates carried along the same path, not turned. "
+                 "360° belt: {c360}; 720° belt: {c720}.").format(
+            lam=lam, c360=_crossings_text(c360, 0), c720=_crossings_text(c720, 0)) + end
 
     ex.message(message, depends=("lam",))
     return ex

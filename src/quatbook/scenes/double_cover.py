@@ -23,6 +23,7 @@ import pyvista as pv
 
 import quatbook as qb
 
+from ._text import N_, _
 from ._render import (PALETTE, add_arrow, add_body, add_label, add_points, add_polyline,
                       new_plotter)
 
@@ -38,21 +39,21 @@ PANEL_SHIFT = np.array([0.0, 2.4, 0.0])
 BODY_SCALE = 1.3
 
 LEGEND_ANTIPODAL = (
-    ("left: q, axis n, angle θ", PALETTE["blue"]),
-    ("right: −q, axis −n, angle 2π − θ", PALETTE["vermillion"]),
-    ("nose's path", PALETTE["black"]),
-    ("start pose", PALETTE["grey"]),
+    (N_("left: q, axis n, angle θ"), PALETTE["blue"]),
+    (N_("right: −q, axis −n, angle 2π − θ"), PALETTE["vermillion"]),
+    (N_("nose's path"), PALETTE["black"]),
+    (N_("start pose"), PALETTE["grey"]),
 )
 LEGEND_FULL_TURN = (
-    ("path q(s), 0 ≤ s ≤ 2π, in the plane of 1 and n", PALETTE["blue"]),
-    ("its second half (−1 back to 1)", PALETTE["sky"]),
-    ("the body turned by q(s)", PALETTE["blue"]),
+    (N_("path q(s), 0 ≤ s ≤ 2π, in the plane of 1 and n"), PALETTE["blue"]),
+    (N_("its second half (−1 back to 1)"), PALETTE["sky"]),
+    (N_("the body turned by q(s)"), PALETTE["blue"]),
 )
 LEGEND_BELT = (
-    ("one side of the belt", PALETTE["orange"]),
-    ("the other side", PALETTE["blue"]),
-    ("wall and plate (black mark: the plate's top edge)", PALETTE["grey"]),
-    ("the plate's path so far", PALETTE["black"]),
+    (N_("one side of the belt"), PALETTE["orange"]),
+    (N_("the other side"), PALETTE["blue"]),
+    (N_("wall and plate (black mark: the plate's top edge)"), PALETTE["grey"]),
+    (N_("the plate's path so far"), PALETTE["black"]),
 )
 
 
@@ -110,9 +111,9 @@ def build_double_cover_antipodal(axis=AXIS, angle=ANGLE):
     p = new_plotter()
     identity = np.array([1.0, 0.0, 0.0, 0.0])
     for side, shift, q, path, axis_sign, color, text in (
-        ("q", -PANEL_SHIFT / 2, g["q"], g["short"], 1.0, PALETTE["blue"], "q:  θ about n"),
+        ("q", -PANEL_SHIFT / 2, g["q"], g["short"], 1.0, PALETTE["blue"], _("q:  θ about n")),
         ("minus-q", PANEL_SHIFT / 2, g["minus_q"], g["long"], -1.0, PALETTE["vermillion"],
-         "−q:  2π − θ about −n"),
+         _("−q:  2π − θ about −n")),
     ):
         a = axis_sign * np.asarray(axis, dtype=float)
         add_polyline(p, shift + np.array([-0.9 * a, 0.9 * a]), PALETTE["grey"], radius=0.01,
@@ -217,9 +218,9 @@ def build_double_cover_full_turn(n=9):
               name="label-n")
     add_label(p, np.array([0.15, 0.0, -scale - 0.25]), "−n (s = 3π)", PALETTE["black"],
               font_size=24, name="label-minus-n")
-    add_label(p, np.array([-1.2, 0, -0.6]), "q(s) = (cos s/2, n sin s/2)", PALETTE["blue"],
+    add_label(p, np.array([-1.2, 0, -0.6]), _("q(s) = (cos s/2, n sin s/2)"), PALETTE["blue"],
               font_size=24)
-    add_label(p, np.array([-1.2, 0, -1.0]), "axis n: towards you", PALETTE["black"], font_size=20)
+    add_label(p, np.array([-1.2, 0, -1.0]), _("axis n: towards you"), PALETTE["black"], font_size=20)
     p.camera_position = [(0.0, -9.0, 0.1), (0.0, 0.0, 0.1), (0.0, 0.0, 1.0)]
     p.camera.zoom(0.86)
     return p
@@ -504,7 +505,7 @@ def explorable_double_cover():
     from ._render import body_parts, polyline
     from .explorable import Explorable, Parameter
 
-    params = [Parameter("s", "s: angle turned about n", EXPLORE_S, 150, symbol="s", play=True)]
+    params = [Parameter("s", _("s: angle turned about n"), EXPLORE_S, 150, symbol="s", play=True)]
     ex = Explorable("double-cover-explore", params,
                     camera=[(10.5, 1.75, 2.6), (0.0, 1.75, 0.1), (0.0, 0.0, 1.0)], zoom=1.0)
     ex.transform("body", lambda s: qb.as_matrix(double_cover_path(s)), depends=("s",))
@@ -553,18 +554,21 @@ def explorable_double_cover():
     ex.label("q-s", lambda s: (circle_point(double_cover_path(s)) + np.array([0.0, 0.0, 0.3]),
                                "q(s)"), PALETTE["vermillion"], depends=("s",), font_size=24)
     ex.label("s3", lambda: (CIRCLE_CENTRE + np.array([0.0, 0.0, CIRCLE_RADIUS + 0.55]),
-                            "great circle of S³ through q and nq"), PALETTE["black"], font_size=20)
+                            _("great circle of S³ through q and nq")), PALETTE["black"], font_size=20)
 
     def message(s):
         if s == 0:
-            return "s = 0°: the start pose; its quaternion is q."
+            return _("s = 0°: the start pose; its quaternion is q.")
         if s == 360:
-            return ("s = 360°: one full turn. The body is back in its start pose, "
-                    "but its quaternion is −q.")
+            return _("s = 360°: one full turn. The body is back in its start pose, "
+                     "but its quaternion is −q.")
         if s == 720:
-            return "s = 720°: two full turns; the quaternion is back at q."
-        return (f"s = {s:g}°: the body has turned by {s:g}° about n; the quaternion has moved "
-                f"{s / 2:g}° along its great circle, {'towards −q' if s < 360 else 'back towards q'}.")
+            return _("s = 720°: two full turns; the quaternion is back at q.")
+        if s < 360:
+            return _("s = {s:g}°: the body has turned by {s:g}° about n; the quaternion has moved "
+                     "{half:g}° along its great circle, towards −q.").format(s=s, half=s / 2)
+        return _("s = {s:g}°: the body has turned by {s:g}° about n; the quaternion has moved "
+                 "{half:g}° along its great circle, back towards q.").format(s=s, half=s / 2)
 
     ex.message(message, depends=("s",))
     ex.value("q", lambda s: double_cover_path(s), depends=("s",))
@@ -575,8 +579,8 @@ def explorable_double_cover():
     series = []
     for k, (name, colour) in enumerate(zip(("w", "x", "y", "z"), comp_colours)):
         series.append((name, colour, (lambda k: lambda: (grid, path[:, k]))(k), (), "line"))
-    series.append(("now", PALETTE["grey"], lambda s: ([s, s], [-1.05, 1.05]), ("s",), "dash"))
-    ex.plot("components", title="the components of q(s)", xlabel="s (degrees)", ylabel="value",
+    series.append((_("now"), PALETTE["grey"], lambda s: ([s, s], [-1.05, 1.05]), ("s",), "dash"))
+    ex.plot("components", title=_("the components of q(s)"), xlabel=_("s (degrees)"), ylabel=_("value"),
             xlim=(0, 720), ylim=(-1.05, 1.05), xticks=(0, 180, 360, 540, 720), yticks=(-1, 0, 1),
             series=series)
     return ex

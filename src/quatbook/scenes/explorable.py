@@ -53,6 +53,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Sequence
 
+from ._text import _
+
 import numpy as np
 
 from . import _render
@@ -414,12 +416,12 @@ def _svg_plot(key, opts, vals):
            f'<rect x="{left}" y="{top}" width="{w - left - right}" height="{h - top - bottom}" '
            'fill="none" stroke="#555"/>']
     for t in opts["xticks"]:
-        sx, _ = _to_svg(t, opts["ylim"][0], opts)
+        sx, _sy = _to_svg(t, opts["ylim"][0], opts)
         out.append(f'<line x1="{sx:.1f}" x2="{sx:.1f}" y1="{h - bottom}" y2="{h - bottom + 5}" '
                    f'stroke="#555"/><text x="{sx:.1f}" y="{h - bottom + 18}" '
                    f'text-anchor="middle" font-size="13">{_fmt(t)}</text>')
     for t in opts["yticks"]:
-        _, sy = _to_svg(opts["xlim"][0], t, opts)
+        _sx, sy = _to_svg(opts["xlim"][0], t, opts)
         out.append(f'<line x1="{left - 5}" x2="{left}" y1="{sy:.1f}" y2="{sy:.1f}" stroke="#555"/>'
                    f'<text x="{left - 8}" y="{sy + 4:.1f}" text-anchor="end" font-size="13">'
                    f'{_fmt(t)}</text>')
@@ -571,7 +573,21 @@ def read_json_gz(path):
     return json.loads(gzip.decompress(Path(path).read_bytes()).decode("utf-8"))
 
 
-def explorable_html(explorable, alt, url_prefix, *, legend=(), name=None):
+#: the player's words (explorable.js), in the language in use when it is not English
+_UI = {"parameters": "Parameters of the figure", "play": "Play", "pause": "Pause", "reset": "Reset view",
+       "loading": "Loading…", "view": "Interactive 3D view: {alt}",
+       "failed": "Could not load the explorable ({error})"}
+
+
+def _ui_texts() -> dict:
+    """:data:`_UI` translated; empty when every text is the English one (the player's own defaults)."""
+    texts = {"parameters": _("Parameters of the figure"), "play": _("Play"), "pause": _("Pause"),
+             "reset": _("Reset view"), "loading": _("Loading…"), "view": _("Interactive 3D view: {alt}"),
+             "failed": _("Could not load the explorable ({error})")}
+    return {} if texts == _UI else texts
+
+
+def explorable_html(explorable, alt, url_prefix, *, legend=(), name=None, stem=None):
     """The figure of an explorable: PNG (with alt) and plots, then controls once opened.
 
     >>> ex = Explorable("demo", [Parameter("t", "t", (0.0, 1.0), 0.0, unit="")],
@@ -582,6 +598,8 @@ def explorable_html(explorable, alt, url_prefix, *, legend=(), name=None):
     """
     esc = html.escape
     name = name or explorable.name
+    stem = stem or name  # the files' stem: the name, and the language when it is not English
+    ui = _ui_texts()
     w, h = explorable.window_size
     names = ", ".join(p.symbol or p.name for p in explorable.parameters)
     state = explorable.state_at()
@@ -589,10 +607,11 @@ def explorable_html(explorable, alt, url_prefix, *, legend=(), name=None):
         _render._STYLE,
         _STYLE,
         f'<div class="quatbook-scene quatbook-explorable" data-scene="{esc(name)}" '
-        f'data-states="{esc(url_prefix)}{esc(name)}{STATES_SUFFIX}" '
-        f'data-player="{esc(url_prefix)}{PLAYER_JS}">',
+        f'data-states="{esc(url_prefix)}{esc(stem)}{STATES_SUFFIX}" '
+        f'data-player="{esc(url_prefix)}{PLAYER_JS}"'
+        + (f' data-ui="{esc(json.dumps(ui, ensure_ascii=False))}"' if ui else "") + ">",
         '<div class="quatbook-explorable-main">',
-        f'<div class="quatbook-explorable-view"><img src="{esc(url_prefix)}{esc(name)}.png" '
+        f'<div class="quatbook-explorable-view"><img src="{esc(url_prefix)}{esc(stem)}.png" '
         f'alt="{esc(alt, quote=True)}" width="{w}" height="{h}"></div>',
     ]
     svg = explorable.svg()
@@ -602,7 +621,7 @@ def explorable_html(explorable, alt, url_prefix, *, legend=(), name=None):
     parts.append(f'<p class="quatbook-explorable-message" aria-live="polite">'
                  f'{esc(state["message"])}</p>')
     bar = [f'<button type="button" class="quatbook-explore" aria-expanded="false" '
-           f'onclick="{esc(_OPEN)}">Explore: change {esc(names)}</button>']
+           f'onclick="{esc(_OPEN)}">' + esc(_("Explore: change {names}").format(names=names)) + "</button>"]
     if legend:
         bar.append(_render._legend_html(legend))
     parts.append('<p class="quatbook-scene-bar">' + " ".join(bar) + "</p>")

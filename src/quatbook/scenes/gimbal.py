@@ -25,6 +25,7 @@ import numpy as np
 
 import quatbook as qb
 
+from ._text import N_, _
 from ._render import (BODY_COLORS, PALETTE, add_body, add_label, add_points, add_polyline,
                       new_plotter)
 
@@ -50,14 +51,14 @@ BODY_SCALE = 1.0
 WING_TIP = np.array([0.0, 0.45, 0.0])
 
 LEGEND = (
-    ("outer ring: α about z", RING_COLORS["outer"]),
-    ("middle ring: β about its y", RING_COLORS["middle"]),
-    ("inner ring: γ about its x", RING_COLORS["inner"]),
-    ("body (nose, wings, fin)", PALETTE["blue"]),
+    (N_("outer ring: α about z"), RING_COLORS["outer"]),
+    (N_("middle ring: β about its y"), RING_COLORS["middle"]),
+    (N_("inner ring: γ about its x"), RING_COLORS["inner"]),
+    (N_("body (nose, wings, fin)"), PALETTE["blue"]),
 )
 LEGEND_FREEDOM = LEGEND + (
-    ("wing tip's path when α changes", PALETTE["orange"]),
-    ("wing tip's path when γ changes", PALETTE["purple"]),
+    (N_("wing tip's path when α changes"), PALETTE["orange"]),
+    (N_("wing tip's path when γ changes"), PALETTE["purple"]),
 )
 
 
@@ -284,7 +285,7 @@ def build_gimbal_lost_freedom(angles=LOCK_ANGLES, step=FREEDOM_STEP):
     add_body(p, qb.from_euler("lecture", [a + step, b, g]), scale=BODY_SCALE, opacity=0.35,
              name="ghost")
     sign = "+" if lock_sign() > 0 else "−"
-    add_label(p, label_clear_of_body(paths["alpha"]), f"α + δ  or  γ {sign} δ", PALETTE["black"],
+    add_label(p, label_clear_of_body(paths["alpha"]), _("α + δ  or  γ {sign} δ").format(sign=sign), PALETTE["black"],
               font_size=24)
     return p
 
@@ -337,12 +338,12 @@ def lock_message(beta):
     beta_deg = beta
     angle = axes_angle_deg(np.deg2rad([0.0, beta_deg, 0.0]))
     if angle < LOCK_TOLERANCE_DEG:
-        return (f"Gimbal lock at β = {beta_deg:g}°: the inner ring's axis (purple) now lies along "
-                "the outer ring's axis (orange). α and γ turn the body about the same axis, so one "
-                "direction of turning is lost.").replace("-", "−")
-    return (f"β = {beta_deg:g}°: the outer and inner axes are {angle:.0f}° apart; the three axes "
-            "point three different ways, and α, β, γ turn the body about three independent "
-            "axes.").replace("-", "−")
+        return _("Gimbal lock at β = {beta:g}°: the inner ring's axis (purple) now lies along "
+                 "the outer ring's axis (orange). α and γ turn the body about the same axis, so one "
+                 "direction of turning is lost.").format(beta=beta_deg).replace("-", "−")
+    return _("β = {beta:g}°: the outer and inner axes are {angle:.0f}° apart; the three axes "
+             "point three different ways, and α, β, γ turn the body about three independent "
+             "axes.").format(beta=beta_deg, angle=angle).replace("-", "−")
 
 
 def _local_ring(ring, n=72):
@@ -366,11 +367,11 @@ def explorable_gimbal():
     from .explorable import Explorable, Parameter
 
     params = [
-        Parameter("alpha", "α: outer ring, about z", EXPLORE_ALPHA, EXPLORE_DEFAULTS["alpha"],
+        Parameter("alpha", _("α: outer ring, about z"), EXPLORE_ALPHA, EXPLORE_DEFAULTS["alpha"],
                   symbol="α"),
-        Parameter("beta", "β: middle ring, about its y", EXPLORE_BETA, EXPLORE_DEFAULTS["beta"],
+        Parameter("beta", _("β: middle ring, about its y"), EXPLORE_BETA, EXPLORE_DEFAULTS["beta"],
                   symbol="β"),
-        Parameter("gamma", "γ: inner ring, about its x", EXPLORE_GAMMA, EXPLORE_DEFAULTS["gamma"],
+        Parameter("gamma", _("γ: inner ring, about its x"), EXPLORE_GAMMA, EXPLORE_DEFAULTS["gamma"],
                   symbol="γ"),
     ]
     ex = Explorable("gimbal-explore", params,

@@ -27,6 +27,7 @@ import numpy as np
 
 import quatbook as qb
 
+from ._text import N_, _
 from ._render import PALETTE, add_label, add_points, add_polyline, new_plotter
 
 __all__ = ["POLAR_ANGLES", "LEGEND", "base_point", "base_colour", "base_points", "fibre_points",
@@ -49,10 +50,10 @@ TORUS_OPACITY = 0.16
 FIBRE_SAMPLES = 72
 
 LEGEND = (
-    ("fibre over a point b of S², in the colour of b", PALETTE["blue"]),
-    ("torus: all fibres over one circle of latitude (polar angle 40°, 70°, 100° from −eₓ)",
+    (N_("fibre over a point b of S², in the colour of b"), PALETTE["blue"]),
+    (N_("torus: all fibres over one circle of latitude (polar angle 40°, 70°, 100° from −eₓ)"),
      PALETTE["light"]),
-    ("base sphere S², painted with the same colours", PALETTE["grey"]),
+    (N_("base sphere S², painted with the same colours"), PALETTE["grey"]),
 )
 
 
@@ -209,7 +210,7 @@ def add_torus(plotter, polar, name, offset=(0.0, 0.0, 0.0), opacity=TORUS_OPACIT
 
 def add_fibre(plotter, b, name, offset=(0.0, 0.0, 0.0), radius=0.03, n=FIBRE_SAMPLES):
     """Draw the fibre over `b` as a tube in the colour of `b`."""
-    _, x = fibre_points(b, n)
+    _q, x = fibre_points(b, n)
     closed = not np.allclose(np.asarray(b) / np.linalg.norm(b), [1.0, 0.0, 0.0])
     return add_polyline(plotter, x + np.asarray(offset, dtype=float), _hex(base_colour(b)),
                         radius=radius, closed=closed, name=name, n_sides=6)
@@ -244,16 +245,16 @@ def build_hopf_fibration(polar_angles=POLAR_ANGLES, n=FIBRE_SAMPLES):
     p = new_plotter()
     p.enable_depth_peeling()
     pts = base_points(polar_angles)
-    for i, (b, _, group) in enumerate(pts):
+    for i, (b, _colour, group) in enumerate(pts):
         add_fibre(p, b, f"fibre-{i}", radius=0.035 if group in ("pole", "axis") else 0.025, n=n)
-    for phi, _ in polar_angles:
+    for phi, _colour in polar_angles:
         add_torus(p, np.deg2rad(phi), f"torus-{phi:g}")
-    add_base_sphere(p, [b for b, _, _ in pts])
-    add_label(p, BASE_CENTRE + np.array([0.0, 0.0, 1.35 * BASE_RADIUS]), "S² (base)",
+    add_base_sphere(p, [b for b, _c, _d in pts])
+    add_label(p, BASE_CENTRE + np.array([0.0, 0.0, 1.35 * BASE_RADIUS]), _("S² (base)"),
               PALETTE["black"], font_size=26)
     add_label(p, BASE_CENTRE + BASE_RADIUS * np.array([-1.2, 0, 0]) + 0.35 * _SCREEN_UP, "−eₓ",
               PALETTE["black"], font_size=24)
-    add_label(p, np.array([3.4, 0.0, -0.45]), "fibre over +eₓ", PALETTE["black"], font_size=24)
+    add_label(p, np.array([3.4, 0.0, -0.45]), _("fibre over +eₓ"), PALETTE["black"], font_size=24)
     focal = 0.5 * BASE_CENTRE - 0.5 * _SCREEN_UP
     p.camera_position = [tuple(focal + 16.0 * VIEW_DIRECTION), tuple(focal), tuple(_UP)]
     p.camera.zoom(1.1)
@@ -262,10 +263,10 @@ def build_hopf_fibration(polar_angles=POLAR_ANGLES, n=FIBRE_SAMPLES):
 
 #: The build-up, one panel each: (title, base points (polar°, azimuth°), tori (polar°)).
 BUILD_UP = (
-    ("one fibre", ((70.0, 110.0),), ()),
-    ("two linked fibres", ((70.0, 110.0), (70.0, 200.0)), ()),
-    ("one torus", tuple((70.0, 360.0 * j / 8) for j in range(8)), (70.0,)),
-    ("nested tori", tuple((phi, 360.0 * (j + 0.5 * k / c) / c)
+    (N_("one fibre"), ((70.0, 110.0),), ()),
+    (N_("two linked fibres"), ((70.0, 110.0), (70.0, 200.0)), ()),
+    (N_("one torus"), tuple((70.0, 360.0 * j / 8) for j in range(8)), (70.0,)),
+    (N_("nested tori"), tuple((phi, 360.0 * (j + 0.5 * k / c) / c)
                           for k, (phi, c) in enumerate(POLAR_ANGLES)
                           for j in range(c)), tuple(phi for phi, _ in POLAR_ANGLES)),
 )
@@ -299,7 +300,7 @@ def build_hopf_build_up(stages=BUILD_UP):
         points = [base_point(np.deg2rad(phi), np.deg2rad(lam)) for phi, lam in bases]
         add_base_sphere(p, points, centre=offset + 3.6 * _RIGHT + 1.3 * _SCREEN_UP, radius=1.0,
                         name=f"stage-{k}-base")
-        add_label(p, offset - 1.5 * _RIGHT + 2.6 * _SCREEN_UP, f"{k + 1}. {title}",
+        add_label(p, offset - 1.5 * _RIGHT + 2.6 * _SCREEN_UP, f"{k + 1}. {_(title)}",
                   PALETTE["black"], font_size=22)
     focal = 0.5 * (stage_offset(0) + stage_offset(3)) + 1.0 * _RIGHT
     p.enable_parallel_projection()
@@ -316,13 +317,14 @@ EXPLORE_STAGES = (0, 1, 2, 3, 4)
 EXPLORE_DEFAULTS = {"stage": 4, "polar": 60, "azimuth": 90}
 #: The base sphere of the explorable is drawn in patches, each in the colour of its centre.
 _PATCHES = (18, 9)
-_STAGE_TEXT = ("your fibre only", "one fibre", "two linked fibres", "one torus", "nested tori")
+_STAGE_TEXT = (N_("your fibre only"), N_("one fibre"), N_("two linked fibres"), N_("one torus"),
+               N_("nested tori"))
 
 
 def _fibre_tube(b, radius, n=64):
     from ._render import polyline
 
-    _, x = fibre_points(b, n)
+    _q, x = fibre_points(b, n)
     closed = not np.allclose(np.asarray(b) / np.linalg.norm(b), [1.0, 0.0, 0.0])
     return polyline(x, closed=closed).tube(radius=radius, n_sides=6, capping=not closed)
 
@@ -362,12 +364,12 @@ def explorable_hopf():
     from .explorable import Explorable, Parameter
 
     params = [
-        Parameter("stage", "build-up stage (0: your fibre only; 4: nested tori)", EXPLORE_STAGES,
-                  EXPLORE_DEFAULTS["stage"], unit="", symbol="stage"),
-        Parameter("polar", "b: polar angle from −eₓ", EXPLORE_POLAR, EXPLORE_DEFAULTS["polar"],
-                  symbol="polar angle"),
-        Parameter("azimuth", "b: azimuth about the x-axis", EXPLORE_AZIMUTH,
-                  EXPLORE_DEFAULTS["azimuth"], symbol="azimuth"),
+        Parameter("stage", _("build-up stage (0: your fibre only; 4: nested tori)"), EXPLORE_STAGES,
+                  EXPLORE_DEFAULTS["stage"], unit="", symbol=_("stage")),
+        Parameter("polar", _("b: polar angle from −eₓ"), EXPLORE_POLAR, EXPLORE_DEFAULTS["polar"],
+                  symbol=_("polar angle")),
+        Parameter("azimuth", _("b: azimuth about the x-axis"), EXPLORE_AZIMUTH,
+                  EXPLORE_DEFAULTS["azimuth"], symbol=_("azimuth")),
     ]
     focal = 0.5 * BASE_CENTRE - 0.5 * _SCREEN_UP
     ex = Explorable("hopf-explore", params,
@@ -419,7 +421,7 @@ def explorable_hopf():
     ex.mesh("base-point", lambda polar, azimuth: dot.translate(
         BASE_CENTRE + 1.02 * BASE_RADIUS * picked(polar, azimuth), inplace=False),
         PALETTE["black"], depends=("polar", "azimuth"))
-    ex.label("base", lambda: (BASE_CENTRE - 1.25 * BASE_RADIUS * _SCREEN_UP, "S² (base)"),
+    ex.label("base", lambda: (BASE_CENTRE - 1.25 * BASE_RADIUS * _SCREEN_UP, _("S² (base)")),
              PALETTE["black"], font_size=26)
     ex.label("minus-ex", lambda: (BASE_CENTRE + BASE_RADIUS * np.array([-1.2, 0, 0])
                                   + 0.35 * _SCREEN_UP, "−eₓ"), PALETTE["black"], font_size=24)
@@ -428,20 +430,20 @@ def explorable_hopf():
              font_size=26)
 
     def fibre_label(polar, azimuth):
-        _, x = fibre_points(picked(polar, azimuth), 64)
+        _q, x = fibre_points(picked(polar, azimuth), 64)
         top = x[np.argmax(x @ _SCREEN_UP)] if polar < 180 else np.array([3.2, 0.0, -0.45])
-        return top + 0.35 * _SCREEN_UP, "fibre over b"
+        return top + 0.35 * _SCREEN_UP, _("fibre over b")
 
     ex.label("fibre", fibre_label, PALETTE["black"], depends=("polar", "azimuth"), font_size=24)
 
     def message(stage, polar, azimuth):
         b = np.round(picked(polar, azimuth), 2) + 0.0  # no "-0.00
-        where = ("b = −eₓ: its fibre is the unit circle of the yz-plane" if polar == 0 else
-                 "b = +eₓ: its fibre passes through the pole −1 and is drawn as the x-axis"
+        where = (_("b = −eₓ: its fibre is the unit circle of the yz-plane.") if polar == 0 else
+                 _("b = +eₓ: its fibre passes through the pole −1 and is drawn as the x-axis.")
                  if polar == 180 else
-                 f"b = ({b[0]:.2f}, {b[1]:.2f}, {b[2]:.2f}): its fibre is a circle, linked once "
-                 "with every other fibre")
-        return f"Stage {stage:g}, {_STAGE_TEXT[int(stage)]}. {where}."
+                 _("b = ({x:.2f}, {y:.2f}, {z:.2f}): its fibre is a circle, linked once "
+                   "with every other fibre.").format(x=b[0], y=b[1], z=b[2]))
+        return _("Stage {stage:g}, {text}.").format(stage=stage, text=_(_STAGE_TEXT[int(stage)])) + " " + where
 
     ex.message(message, depends=("stage", "polar", "azimuth"))
     ex.value("b", lambda polar, azimuth: picked(polar, azimuth), depends=("polar", "azimuth"))

@@ -20,6 +20,7 @@ import pyvista as pv
 
 import quatbook as qb
 
+from ._text import N_, _
 from ._render import (PALETTE, add_body, add_label, add_points, add_polyline, new_plotter)
 
 __all__ = ["Q0", "Q1", "N_STEPS", "LEGEND_SLERP_NLERP", "LEGEND_SHORT_LONG", "LEGEND_SEQUENCE",
@@ -41,25 +42,25 @@ NLERP_COLOR = PALETTE["orange"]
 LONG_COLOR = PALETTE["vermillion"]
 
 LEGEND_SLERP_NLERP = (
-    ("SLERP: dots at equal steps of t", SLERP_COLOR),
-    ("NLERP: rings at equal steps of t", NLERP_COLOR),
-    ("LERP's chord", PALETTE["grey"]),
-    ("start and end (q₀, q₁)", PALETTE["black"]),
+    (N_("SLERP: dots at equal steps of t"), SLERP_COLOR),
+    (N_("NLERP: rings at equal steps of t"), NLERP_COLOR),
+    (N_("LERP's chord"), PALETTE["grey"]),
+    (N_("start and end (q₀, q₁)"), PALETTE["black"]),
 )
 LEGEND_EXPLORE = (
-    ("SLERP: dots at equal steps of t, the aeroplane", SLERP_COLOR),
-    ("NLERP: rings at equal steps of t, the faded twin", NLERP_COLOR),
-    ("the nose's path", PALETTE["grey"]),
+    (N_("SLERP: dots at equal steps of t, the aeroplane"), SLERP_COLOR),
+    (N_("NLERP: rings at equal steps of t, the faded twin"), NLERP_COLOR),
+    (N_("the nose's path"), PALETTE["grey"]),
 )
 LEGEND_SHORT_LONG = (
-    ("short arc: q₀ to q₁", SLERP_COLOR),
-    ("long arc: q₀ to −q₁", LONG_COLOR),
-    ("q₀, q₁, −q₁", PALETTE["black"]),
+    (N_("short arc: q₀ to q₁"), SLERP_COLOR),
+    (N_("long arc: q₀ to −q₁"), LONG_COLOR),
+    (N_("q₀, q₁, −q₁"), PALETTE["black"]),
 )
 LEGEND_SEQUENCE = (
-    ("piecewise SLERP (kinks at the keys)", NLERP_COLOR),
-    ("C¹ spline (squad)", SLERP_COLOR),
-    ("key poses", PALETTE["black"]),
+    (N_("piecewise SLERP (kinks at the keys)"), NLERP_COLOR),
+    (N_("C¹ spline (squad)"), SLERP_COLOR),
+    (N_("key poses"), PALETTE["black"]),
 )
 
 
@@ -134,11 +135,12 @@ def slerp_nlerp_geometry(q0=Q0, q1=Q1, n_steps=N_STEPS):
 def _sphere_panel(p, centre=SPHERE_CENTRE):
     sphere = pv.Sphere(radius=0.985, center=centre, theta_resolution=48, phi_resolution=32)
     p.add_mesh(sphere, color=PALETTE["light"], opacity=0.3, name="sphere", smooth_shading=True)
-    add_label(p, centre + np.array([0.0, 0.0, 1.3]), "S²: the nose's path", PALETTE["black"],
+    add_label(p, centre + np.array([0.0, 0.0, 1.3]), _("S²: the nose's path"), PALETTE["black"],
               font_size=24)
 
 
-def _circle_panel(p, label="plane of q₀, q₁ in S³"):
+def _circle_panel(p, label=None):
+    label = _("plane of q₀, q₁ in S³") if label is None else label
     s = np.linspace(0.0, 2 * np.pi, 121)
     add_polyline(p, _plane_points(np.stack([np.cos(s), np.sin(s)], axis=-1)), PALETTE["grey"],
                  radius=0.006, closed=True, name="unit-circle")
@@ -274,15 +276,15 @@ def build_short_long_arc(q0=Q0, q1=None):
     add_body(p, q0, offset=SPHERE_CENTRE, scale=0.9, name="body-start")
     add_body(p, g["q1"], offset=SPHERE_CENTRE, scale=0.9, name="body-end", opacity=0.35)
 
-    _circle_panel(p, "plane of q₀, q₁, −q₁ in S³")
+    _circle_panel(p, _("plane of q₀, q₁, −q₁ in S³"))
     add_polyline(p, _plane_points(g["short_xy"]), SLERP_COLOR, radius=0.025, name="short-arc")
     add_polyline(p, _plane_points(g["long_xy"]), LONG_COLOR, radius=0.025, name="long-arc")
     ends = np.array([g["short_xy"][0], g["short_xy"][-1], g["long_xy"][-1]])
     add_points(p, _plane_points(ends), PALETTE["black"], radius=0.05, name="ends")
     for xy, text in zip(ends, ("q₀", "q₁", "−q₁")):
         add_label(p, _plane_points(1.2 * xy), text, PALETTE["black"])
-    add_label(p, _plane_points(0.55 * g["short_xy"][48]), "short", SLERP_COLOR, font_size=24)
-    add_label(p, _plane_points(0.5 * g["long_xy"][48]), "long", LONG_COLOR, font_size=24)
+    add_label(p, _plane_points(0.55 * g["short_xy"][48]), _("short"), SLERP_COLOR, font_size=24)
+    add_label(p, _plane_points(0.5 * g["long_xy"][48]), _("long"), LONG_COLOR, font_size=24)
     p.camera_position = [(9.5, 0.1, 1.2), (0.0, 0.1, 0.15), (0.0, 0.0, 1.0)]
     p.camera.zoom(1.45)
     return p
@@ -397,10 +399,20 @@ def interpolation_message(t, angle):
     s, n = (float(a) for a in turned_angles(angle, t))
     lag, at = nlerp_lag(angle)
     gap = s - n
-    where = "behind" if gap > 0.05 else ("ahead of" if gap < -0.05 else "level with")
-    return (f"t = {t:.2f}, keys {angle:g}° apart: SLERP has turned {s:.1f}° ({100 * t:.0f} % of "
-            f"the way), NLERP {n:.1f}°, {abs(gap):.1f}° {where} SLERP. At this angle NLERP lags "
-            f"at most {lag:.1f}° (at t = {at:.2f}); the lag grows with the angle.")
+    fields = dict(t=t, angle=angle, s=s, percent=100 * t, n=n, gap=abs(gap), lag=lag, at=at)
+    if gap > 0.05:
+        text = _("t = {t:.2f}, keys {angle:g}° apart: SLERP has turned {s:.1f}° ({percent:.0f} % of "
+                 "the way), NLERP {n:.1f}°, {gap:.1f}° behind SLERP. At this angle NLERP lags "
+                 "at most {lag:.1f}° (at t = {at:.2f}); the lag grows with the angle.")
+    elif gap < -0.05:
+        text = _("t = {t:.2f}, keys {angle:g}° apart: SLERP has turned {s:.1f}° ({percent:.0f} % of "
+                 "the way), NLERP {n:.1f}°, {gap:.1f}° ahead of SLERP. At this angle NLERP lags "
+                 "at most {lag:.1f}° (at t = {at:.2f}); the lag grows with the angle.")
+    else:
+        text = _("t = {t:.2f}, keys {angle:g}° apart: SLERP has turned {s:.1f}° ({percent:.0f} % of "
+                 "the way), NLERP {n:.1f}°, {gap:.1f}° level with SLERP. At this angle NLERP lags "
+                 "at most {lag:.1f}° (at t = {at:.2f}); the lag grows with the angle.")
+    return text.format(**fields)
 
 
 def explorable_interpolation():
@@ -419,8 +431,8 @@ def explorable_interpolation():
 
     params = [
         Parameter("t", "t", EXPLORE_T, EXPLORE_DEFAULTS["t"], unit="", symbol="t", play=True),
-        Parameter("angle", "angle between the keys", EXPLORE_ANGLE, EXPLORE_DEFAULTS["angle"],
-                  symbol="angle"),
+        Parameter("angle", _("angle between the keys"), EXPLORE_ANGLE, EXPLORE_DEFAULTS["angle"],
+                  symbol=_("angle")),
     ]
     ex = Explorable("slerp-nlerp-explore", params,
                     camera=[(4.6, -1.2, 2.0), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)], zoom=1.25)
@@ -459,14 +471,14 @@ def explorable_interpolation():
              depends=("angle",))
     ex.label("q1", lambda angle: (1.18 * nose(keys(angle)[1]), "q₁"), PALETTE["black"],
              depends=("angle",))
-    ex.label("title", lambda: (np.array([0.0, 0.0, 1.32]), "S²: the nose's path"),
+    ex.label("title", lambda: (np.array([0.0, 0.0, 1.32]), _("S²: the nose's path")),
              PALETTE["black"], font_size=24)
     ex.message(interpolation_message, depends=both)
     tt = np.linspace(0.0, 1.0, CURVE_POINTS)
-    ex.plot("angle-vs-t", title="angle turned from q₀", xlabel="t", ylabel="degrees",
+    ex.plot("angle-vs-t", title=_("angle turned from q₀"), xlabel="t", ylabel=_("degrees"),
             xlim=(0.0, 1.0), ylim=(0.0, 180.0), xticks=(0, 0.25, 0.5, 0.75, 1),
             yticks=(0, 45, 90, 135, 180), size=(380, 320), series=[
-                ("SLERP: uniform", SLERP_COLOR, lambda angle: (tt, turned_angles(angle, tt)[0]),
+                (_("SLERP: uniform"), SLERP_COLOR, lambda angle: (tt, turned_angles(angle, tt)[0]),
                  ("angle",), "line"),
                 ("NLERP", NLERP_COLOR, lambda angle: (tt, turned_angles(angle, tt)[1]),
                  ("angle",), "dash"),

@@ -14,6 +14,7 @@ import numpy as np
 
 import quatbook as qb
 
+from ._text import N_, _
 from ._render import PALETTE, add_arrow, add_label, add_polyline, new_plotter
 
 __all__ = ["DEFAULTS", "LEGEND", "LEGEND_EXPLORE", "rodrigues_geometry", "build_rodrigues",
@@ -27,22 +28,22 @@ DEFAULTS = {
 }
 
 LEGEND = (
-    ("axis n", PALETTE["blue"]),
-    ("r", PALETTE["black"]),
-    ("r₁ = (r·n)n", PALETTE["orange"]),
-    ("r₂ = r − r₁", PALETTE["green"]),
-    ("n × r", PALETTE["vermillion"]),
-    ("r′ and the arc swept", PALETTE["purple"]),
+    (N_("axis n"), PALETTE["blue"]),
+    (N_("r"), PALETTE["black"]),
+    (N_("r₁ = (r·n)n"), PALETTE["orange"]),
+    (N_("r₂ = r − r₁"), PALETTE["green"]),
+    (N_("n × r"), PALETTE["vermillion"]),
+    (N_("r′ and the arc swept"), PALETTE["purple"]),
 )
 
 
 LEGEND_EXPLORE = (
-    ("axis n", PALETTE["blue"]),
-    ("r", PALETTE["black"]),
-    ("r′ = q r q̄ and the arc swept", PALETTE["purple"]),
-    ("plane of the turn", PALETTE["sky"]),
-    ("q and −q on S³", PALETTE["purple"]),
-    ("−q", PALETTE["vermillion"]),
+    (N_("axis n"), PALETTE["blue"]),
+    (N_("r"), PALETTE["black"]),
+    (N_("r′ = q r q̄ and the arc swept"), PALETTE["purple"]),
+    (N_("plane of the turn"), PALETTE["sky"]),
+    (N_("q and −q on S³"), PALETTE["purple"]),
+    (N_("−q"), PALETTE["vermillion"]),
 )
 
 
@@ -197,13 +198,13 @@ def s3_image(q):
 def rodrigues_message(angle):
     """The sentence under the explorable: θ in R³ against θ/2 on S³."""
     half = angle / 2
-    text = (f"θ = {angle:g}°: r turns by θ about n, while q = (cos θ/2, n sin θ/2) lies θ/2 = "
-            f"{half:g}° from 1 on S³.")
+    text = _("θ = {angle:g}°: r turns by θ about n, while q = (cos θ/2, n sin θ/2) lies θ/2 = "
+             "{half:g}° from 1 on S³.").format(angle=angle, half=half)
     if angle == 360:
-        text += (" The turn is complete and r′ = r again, but q = −1: a second full turn brings q "
-                 "back to 1.")
+        text += " " + _("The turn is complete and r′ = r again, but q = −1: a second full turn brings q "
+                        "back to 1.")
     elif angle == 180:
-        text += " q is a pure quaternion: its image lies on the unit sphere (the turns by 180°)."
+        text += " " + _("q is a pure quaternion: its image lies on the unit sphere (the turns by 180°).")
     return text
 
 
@@ -226,11 +227,11 @@ def explorable_rodrigues():
     from .explorable import Explorable, Parameter
 
     params = [
-        Parameter("azimuth", "axis n: azimuth φ", EXPLORE_AZIMUTH, EXPLORE_DEFAULTS["azimuth"],
+        Parameter("azimuth", _("axis n: azimuth φ"), EXPLORE_AZIMUTH, EXPLORE_DEFAULTS["azimuth"],
                   symbol="φ"),
-        Parameter("polar", "axis n: angle ϑ from z", EXPLORE_POLAR, EXPLORE_DEFAULTS["polar"],
+        Parameter("polar", _("axis n: angle ϑ from z"), EXPLORE_POLAR, EXPLORE_DEFAULTS["polar"],
                   symbol="ϑ"),
-        Parameter("angle", "angle θ", EXPLORE_ANGLE, EXPLORE_DEFAULTS["angle"], symbol="θ",
+        Parameter("angle", _("angle θ"), EXPLORE_ANGLE, EXPLORE_DEFAULTS["angle"], symbol="θ",
                   play=True),
     ]
     focal = np.array([-0.75, -0.25, 0.4])
@@ -308,9 +309,9 @@ def explorable_rodrigues():
     k = S3_SCALE
     ex.mesh("s3-sphere", pv.Sphere(radius=k, center=c, theta_resolution=36, phi_resolution=24),
             PALETTE["light"], opacity=0.3)
-    ex.label("s3-title", lambda: (c + np.array([0.0, 0.0, 1.2]), "S³ seen from −1"), black,
+    ex.label("s3-title", lambda: (c + np.array([0.0, 0.0, 1.2]), _("S³ seen from −1")), black,
              font_size=26)
-    ex.label("s3-sphere", lambda: (c + np.array([0.0, 0.0, -1.05 * k]), "turns by 180°"), grey,
+    ex.label("s3-sphere", lambda: (c + np.array([0.0, 0.0, -1.05 * k]), _("turns by 180°")), grey,
              font_size=22)
     ex.mesh("great-circle", lambda **v: polyline([c - k * S3_REACH * n_of(**v),
                                                  c + k * S3_REACH * n_of(**v)]).tube(
@@ -341,12 +342,12 @@ def explorable_rodrigues():
 
     # --- the plot: q on the great circle through 1 and n, at θ/2 from 1
     s = np.linspace(0, 2 * np.pi, 97)
-    ex.plot("half-angle", title="q in the plane of 1 and n", xlabel="scalar part w",
-            ylabel="n-component of the vector part", xlim=(-1.25, 1.25), ylim=(-1.25, 1.25),
+    ex.plot("half-angle", title=_("q in the plane of 1 and n"), xlabel=_("scalar part w"),
+            ylabel=_("n-component of the vector part"), xlim=(-1.25, 1.25), ylim=(-1.25, 1.25),
             xticks=(-1, 0, 1), yticks=(-1, 0, 1), size=(330, 330), series=[
-                ("great circle through 1 and q", PALETTE["grey"],
+                (_("great circle through 1 and q"), PALETTE["grey"],
                  lambda: (np.cos(s), np.sin(s)), (), "line"),
-                ("θ/2, from 1 to q", purple, lambda angle: _half_arc(angle), ("angle",), "line"),
+                (_("θ/2, from 1 to q"), purple, lambda angle: _half_arc(angle), ("angle",), "line"),
                 ("q", purple, lambda angle: _on_circle(1.0, angle), ("angle",), "point"),
                 ("−q", PALETTE["vermillion"], lambda angle: _on_circle(-1.0, angle), ("angle",),
                  "point"),

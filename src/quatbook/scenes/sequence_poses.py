@@ -19,6 +19,7 @@ import pyvista as pv
 
 import quatbook as qb
 
+from ._text import N_, _
 from ._render import PALETTE, add_body, add_label, add_points, add_polyline, new_plotter
 from .interpolation import KEYS, NLERP_COLOR, SLERP_COLOR, nose
 
@@ -28,10 +29,10 @@ __all__ = ["turning_per_step", "spline_poses", "build_sequence_poses", "LEGEND",
 POSES_PER_SEGMENT = 3
 
 LEGEND = (
-    ("piecewise SLERP: the nose's path (corners at the keys)", NLERP_COLOR),
-    ("squad spline: the nose's path (no corners)", SLERP_COLOR),
-    ("key poses q₀ … q₄", PALETTE["black"]),
-    ("faded: the body's full pose along the spline at equal steps of t", PALETTE["grey"]),
+    (N_("piecewise SLERP: the nose's path (corners at the keys)"), NLERP_COLOR),
+    (N_("squad spline: the nose's path (no corners)"), SLERP_COLOR),
+    (N_("key poses q₀ … q₄"), PALETTE["black"]),
+    (N_("faded: the body's full pose along the spline at equal steps of t"), PALETTE["grey"]),
 )
 
 

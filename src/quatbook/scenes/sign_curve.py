@@ -16,6 +16,7 @@ import numpy as np
 
 import quatbook as qb
 
+from ._text import N_, _
 from ._render import PALETTE
 
 __all__ = ["tumbling_motion", "sign_curves", "plot_sign_consistency", "sign_consistency_image", "JUMP"]
@@ -76,8 +77,8 @@ def plot_sign_consistency(n=240):
     g = sign_curves(n)
     fig = Figure(figsize=(9.6, 4.2), dpi=100, layout="constrained")
     axes = fig.subplots(1, 2, sharey=True)
-    for ax, key, title in ((axes[0], "raw", "as read back, w ≥ 0 (jumps to −q)"),
-                           (axes[1], "consistent", "sign-consistent")):
+    for ax, key, title in ((axes[0], "raw", _("as read back, w ≥ 0 (jumps to −q)")),
+                           (axes[1], "consistent", _("sign-consistent"))):
         q = g[key]
         jumps = np.flatnonzero(np.linalg.norm(np.diff(q, axis=0), axis=1) > JUMP) + 1
         tt = np.insert(g["t"], jumps, np.nan)
@@ -86,10 +87,10 @@ def plot_sign_consistency(n=240):
         for j in jumps:
             ax.axvline(g["t"][j], color=PALETTE["grey"], lw=0.8, ls=":")
         ax.set_title(title)
-        ax.set_xlabel("time t (s)")
+        ax.set_xlabel(_("time t (s)"))
         ax.set_ylim(-1.05, 1.05)
         ax.grid(alpha=0.3)
-    axes[0].set_ylabel("component of q(t)")
+    axes[0].set_ylabel(_("component of q(t)"))
     fig.legend(*axes[1].get_legend_handles_labels(), loc="outside lower center", ncols=4, frameon=False)
     return fig
 

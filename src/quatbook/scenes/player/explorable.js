@@ -221,10 +221,18 @@
   };
 
   /* ------------------------------------------------------------------ the explorable figure */
+  /* The figure's words: its data-ui (the edition's language, written by the package) or English. */
+  function ui(figure, key, english) {
+    try {
+      var texts = JSON.parse(figure.dataset.ui || "{}");
+      return texts[key] || english;
+    } catch (e) { return english; }
+  }
+
   function buildControls(figure, player) {
     var data = player.data, name = figure.dataset.scene;
     var box = el("div", { "class": "quatbook-explorable-controls", role: "group",
-                          "aria-label": "Parameters of the figure" });
+                          "aria-label": ui(figure, "parameters", "Parameters of the figure") });
     var message = figure.querySelector(".quatbook-explorable-message");
     data.parameters.forEach(function (p) {
       var id = "qb-" + name + "-" + p.name;
@@ -243,22 +251,23 @@
       input.addEventListener("input", function () { show(parseInt(input.value, 10)); });
       if (p.play) {
         /* Started by the reader only; nothing plays by itself (also for reduced motion). */
-        var play = el("button", { type: "button", "aria-pressed": "false", text: "Play" }, wrap);
+        var playText = ui(figure, "play", "Play"), pauseText = ui(figure, "pause", "Pause");
+        var play = el("button", { type: "button", "aria-pressed": "false", text: playText }, wrap);
         var timer = null;
         play.addEventListener("click", function () {
           if (timer) {
             clearInterval(timer); timer = null;
-            play.textContent = "Play"; play.setAttribute("aria-pressed", "false");
+            play.textContent = playText; play.setAttribute("aria-pressed", "false");
             return;
           }
-          play.textContent = "Pause"; play.setAttribute("aria-pressed", "true");
+          play.textContent = pauseText; play.setAttribute("aria-pressed", "true");
           timer = setInterval(function () {
             show((parseInt(input.value, 10) + 1) % p.values.length);
           }, 150);
         });
       }
     });
-    var reset = el("button", { type: "button", text: "Reset view" }, box);
+    var reset = el("button", { type: "button", text: ui(figure, "reset", "Reset view") }, box);
     reset.addEventListener("click", function () { player.resetView(); });
     player.onstate = function () {
       if (data.messages && message) {
@@ -291,13 +300,14 @@
     var button = figure.querySelector(".quatbook-explore");
     if (figure.dataset.open === "true") return;
     figure.dataset.open = "true";
-    if (button) { button.disabled = true; button.textContent = "Loading…"; }
+    if (button) { button.disabled = true; button.textContent = ui(figure, "loading", "Loading…"); }
     Promise.all([loadVtk(), fetchJSON(figure.dataset.states)]).then(function (res) {
       var data = res[1];
       var view = figure.querySelector(".quatbook-explorable-view");
       var img = view.querySelector("img");
       var stage = el("div", { "class": "quatbook-explorable-stage", role: "img",
-                              "aria-label": "Interactive 3D view: " + (img ? img.alt : "") });
+                              "aria-label": ui(figure, "view", "Interactive 3D view: {alt}")
+                                .replace("{alt}", img ? img.alt : "") });
       view.appendChild(stage);
       if (img) img.classList.add("quatbook-explorable-still");
       var player = new Player(stage, data);
@@ -310,7 +320,11 @@
       if (first) first.focus();
     }).catch(function (err) {
       figure.dataset.open = "false";
-      if (button) { button.disabled = false; button.textContent = "Could not load the explorable (" + err.message + ")"; }
+      if (button) {
+        button.disabled = false;
+        button.textContent = ui(figure, "failed", "Could not load the explorable ({error})")
+          .replace("{error}", err.message);
+      }
     });
   };
 
