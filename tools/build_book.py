@@ -245,7 +245,7 @@ def main(argv: list[str] | None = None) -> int:
     # quaternionic's numba cache: one per build directory, so that two builds at once cannot corrupt it
     # (a corrupted cache segfaults the kernel of the "in practice" appendix).
     os.environ.setdefault("NUMBA_CACHE_DIR", str(out / ".numba_cache"))
-    if (root / "src" / "quatbook").is_dir():
+    if (root / "src" / "quatbook").is_dir() and args.builder != "gettext":  # (outputs are not extracted)
         drop_stale_cache(root, out)
     # the execution cache's database, created here: with --jobs > 1 the reading processes would each create
     # it on a fresh build, and the second fails ("table settings already exists")
@@ -262,6 +262,10 @@ def main(argv: list[str] | None = None) -> int:
             path_config=str(root / "_config.yml"),
             confoverrides=overrides,
             builder=args.builder,
+            # the catalogues are extracted from every page read afresh (an environment pickled by an earlier
+            # run would keep doctrees read before a change of the extensions), with doctrees of their own
+            freshenv=args.builder == "gettext",
+            doctreedir=str(out / ".doctrees-gettext") if args.builder == "gettext" else None,
             warningiserror=strict,
             keep_going=True,
             jobs=args.jobs,

@@ -150,8 +150,25 @@ def update(language: str = "cs") -> int:
                            cwd=ROOT)
     if build.returncode:
         return build.returncode
-    return subprocess.run([sys.executable, "-m", "sphinx_intl", "update", "-p", str(ROOT / "_build" / "gettext"),
-                           "-l", language, "-d", str(LOCALE)], cwd=ROOT).returncode
+    merged = subprocess.run([sys.executable, "-m", "sphinx_intl", "update", "-p", str(ROOT / "_build" / "gettext"),
+                             "-l", language, "-d", str(LOCALE)], cwd=ROOT)
+    if merged.returncode:
+        return merged.returncode
+    drop_obsolete(language)
+    return 0
+
+
+def drop_obsolete(language: str = "cs") -> None:
+    """Delete the entries whose English is gone (sphinx-intl keeps them commented out): git keeps them."""
+    from babel.messages.pofile import read_po, write_po
+
+    for po in catalogues(language):
+        with po.open("rb") as handle:
+            catalog = read_po(handle)
+        if catalog.obsolete:
+            catalog.obsolete.clear()
+            with po.open("wb") as handle:
+                write_po(handle, catalog, width=76)
 
 
 PACKAGE = ROOT / "src" / "quatbook"

@@ -111,11 +111,27 @@ class ExerciseTitlesAreTranslated(SphinxTransform):
         from sphinx_exercise.nodes import exercise_subtitle
 
         for subtitle in self.document.findall(exercise_subtitle):
+            holder = subtitle.parent.parent if subtitle.parent is not None else None
             if not subtitle.source:
-                holder = subtitle.parent.parent if subtitle.parent is not None else None
                 subtitle.source = self.document["source"]
                 subtitle.line = getattr(holder, "line", None) or 1
                 subtitle.rawsource = subtitle.rawsource or subtitle.astext()
+            if holder is not None:
+                holder["quatbook_title"] = (subtitle.rawsource, subtitle.source, subtitle.line)
+
+
+def extract_exercise_titles(app, doctree, docname):
+    """For the gettext builder: sphinx-exercise's post-transform rebuilds each exercise's title without a
+    source, after the read-time Locale transform has translated it but before the catalogue is written; a
+    paragraph carrying the title (never rendered: the gettext builder writes only catalogues) restores it."""
+    if app.builder.name != "gettext":
+        return
+    for node in doctree.findall(lambda n: isinstance(n, nodes.Element) and "quatbook_title" in n.attributes):
+        text, source, line = node["quatbook_title"]
+        carrier = nodes.paragraph(text, text)
+        carrier.source, carrier.line = source, line
+        carrier.uid = ""  # the catalogue skips a node without one (as Sphinx does for its toctrees' captions)
+        node += carrier
 
 
 class OutputsAreNotTranslated(SphinxTransform):
@@ -359,6 +375,7 @@ def setup(app):
     search_languages.setdefault("cs", SearchCzech)
     app.add_transform(OutputsAreNotTranslated)
     app.add_transform(ExerciseTitlesAreTranslated)
+    app.connect("doctree-resolved", extract_exercise_titles)
     app.connect("html-page-context", add_language_switch)
     app.connect("doctree-resolved", fail_on_untranslated)
     app.connect("build-finished", stamp_build)
