@@ -28,7 +28,7 @@ import os
 from functools import lru_cache
 from pathlib import Path
 
-__all__ = ["LANGUAGES", "DOMAINS", "LOCALE_DIR", "set_language", "language", "translator"]
+__all__ = ["LANGUAGES", "DOMAINS", "LOCALE_DIR", "set_language", "language", "translator", "N_"]
 
 #: the languages the package speaks; English is the source
 LANGUAGES = ("en", "cs")
@@ -66,10 +66,21 @@ def _catalogue(domain: str, lang: str) -> _gettext.NullTranslations:
     return _gettext.translation(domain, localedir=LOCALE_DIR, languages=[lang])
 
 
-def translator(domain: str):
+def N_(message: str) -> str:
+    """Mark ``message`` for the catalogue without translating it (yet): for a module-level table of
+    messages, which the code translates with ``_`` where it uses one.
+
+    >>> N_("Correct")
+    'Correct'
+    """
+    return message
+
+
+def translator(domain: str, lang: str | None = None):
     """The ``_`` of one part of the package: ``_(message)`` is ``message`` in the language in use.
 
-    The language is looked up on every call, so that ``set_language`` takes effect at once.
+    The language is looked up on every call, so that ``set_language`` takes effect at once; ``lang`` fixes
+    it instead (a Sphinx extension speaks the language of the edition it builds, ``app.config.language``).
 
     >>> _ = translator("exercises")
     >>> _("Correct.") == "Correct." if language() == "en" else True
@@ -77,9 +88,11 @@ def translator(domain: str):
     """
     if domain not in DOMAINS:
         raise ValueError(f"Expected domain to be one of {', '.join(map(repr, DOMAINS))}, got {domain!r}.")
+    if lang is not None and lang not in LANGUAGES:
+        raise ValueError(f"Expected lang to be one of {', '.join(map(repr, LANGUAGES))} or None, got {lang!r}.")
 
     def _(message: str) -> str:
-        return _catalogue(domain, language()).gettext(message)
+        return _catalogue(domain, lang or language()).gettext(message)
 
     _.domain = domain
     return _

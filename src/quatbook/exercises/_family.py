@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..i18n import N_, translator
 from ._feedback import (
     Malformed,
     StudentError,
@@ -29,6 +30,8 @@ from ._feedback import (
     prove,
 )
 from ._plain import Plain, describe
+
+_ = translator("exercises")
 
 __all__ = ["Family", "as_family", "circle_gaps"]
 
@@ -60,7 +63,7 @@ class Family:
         """
         ts = np.linspace(*self.domain, _START_SAMPLES)
         qs = self.evaluate(ts)
-        for _ in range(_ROUNDS):
+        for _round in range(_ROUNDS):
             steps = np.linalg.norm(np.diff(qs, axis=0), axis=1)
             coarse = np.nonzero(steps > MAX_GAP / 2)[0]
             if coarse.size == 0:
@@ -78,13 +81,13 @@ class Family:
 
 def _parse_domain(domain):
     try:
-        bounds = as_array(domain, (2,), what="an interval (t_min, t_max)")
+        bounds = as_array(domain, (2,), what=_("an interval (t_min, t_max)"))
     except Malformed as error:
-        raise Malformed(f"{error} Write the answer as (family, (t_min, t_max)).") from None
+        raise Malformed(_("{error} Write the answer as (family, (t_min, t_max)).").format(error=error)) from None
     if not bounds[0] < bounds[1]:
-        raise Malformed(f"The interval must have t_min < t_max, got {tuple(bounds)}.")
+        raise Malformed(_("The interval must have t_min < t_max, got {interval}.").format(interval=tuple(bounds)))
     if bounds[1] - bounds[0] > 1e6:
-        raise Malformed(f"The interval {tuple(bounds)} is too long to sample; use one of length at most 10^6.")
+        raise Malformed(_("The interval {interval} is too long to sample; use one of length at most 10^6.").format(interval=tuple(bounds)))
     return tuple(float(b) for b in bounds)
 
 
@@ -97,13 +100,13 @@ def function_family(student, domain, prefix=()):
         for k, (t, value) in enumerate(zip(ts, results)):
             if value.tree[0] == "Ellipsis":
                 raise Unanswered
-            out[k] = as_returned(value, (4,), "a quaternion (w, x, y, z)", f"For t = {t:.4g}")
+            out[k] = as_returned(value, (4,), _("a quaternion (w, x, y, z)"), _("For t = {t:.4g}").format(t=t))
         return out
 
     return Family(evaluate, domain)
 
 
-def as_family(answer, what="a family of quaternions q(t)"):
+def as_family(answer, what=N_("a family of quaternions q(t)")):
     """Coerce a "find all" answer to a :class:`Family`, or raise Malformed.
 
     Examples
@@ -116,6 +119,7 @@ def as_family(answer, what="a family of quaternions q(t)"):
     >>> as_family((lambda t: [np.cos(t), 0, 0, np.sin(t)], (0, np.pi))).domain
     (0.0, 3.141592653589793)
     """
+    what = _(what)
     domain = (0.0, 2 * np.pi)
     tree = describe(answer)
     if tree[0] == "Tuple" and len(tree) == 3 and tree[1][0] not in ("Float", "Integer", "Rational"):
@@ -125,29 +129,29 @@ def as_family(answer, what="a family of quaternions q(t)"):
         raise Unanswered
     if head == "String":
         raise Malformed(
-            f"Expected {what}, got the string {tree[1]!r}. Text is not evaluated: define a "
-            "Python function of t, or build sympy expressions from t = sympy.Symbol('t')."
+            _("Expected {what}, got the string {got!r}. Text is not evaluated: define a Python "
+              "function of t, or build sympy expressions from t = sympy.Symbol('t').").format(what=what, got=tree[1])
         )
     if head == "Callable":
         return function_family(as_function(answer), domain)
     if head not in ("List", "Tuple", "Matrix", "Quaternion", "Array"):
         raise Malformed(
-            f"Expected {what}: a Python function of one parameter, or four sympy "
-            f"expressions in one symbol; got {_words(tree)}."
+            _("Expected {what}: a Python function of one parameter, or four sympy expressions in one "
+              "symbol; got {got}.").format(what=what, got=_words(tree))
         )
-    matrix = as_sympy(Plain(tree), what="four sympy expressions in one symbol")
+    matrix = as_sympy(Plain(tree), what=_("four sympy expressions in one symbol"))
     if matrix.shape not in ((4, 1), (1, 4)):
-        raise Malformed(f"Expected four components (w, x, y, z), got shape {matrix.shape}.")
+        raise Malformed(_("Expected four components (w, x, y, z), got shape {shape}.").format(shape=matrix.shape))
     matrix = matrix.reshape(4, 1)
     symbols = matrix.free_symbols
     if len(symbols) != 1:
         if not symbols:
             raise Malformed(
-                "Your answer has no parameter: it is a single quaternion. Give a "
-                "family, a formula in one sympy Symbol such as t."
+                _("Your answer has no parameter: it is a single quaternion. Give a family, a formula "
+                  "in one sympy Symbol such as t.")
             )
         names = ", ".join(sorted(map(str, symbols)))
-        raise Malformed(f"Use exactly one parameter; your answer contains {names}.")
+        raise Malformed(_("Use exactly one parameter; your answer contains {names}.").format(names=names))
     (symbol,) = symbols
     name = symbol.name
 
@@ -157,10 +161,10 @@ def as_family(answer, what="a family of quaternions q(t)"):
         bad = ~np.all(np.isfinite(values), axis=-1)
         if np.any(bad):
             t = ts[np.argmax(bad)]
-            raise StudentError(f"Your formula is undefined (NaN or infinite) at {name} = {t:.4g}.")
+            raise StudentError(_("Your formula is undefined (NaN or infinite) at {name} = {t:.4g}.").format(name=name, t=t))
         imaginary = np.any(np.abs(values.imag) > 1e-9, axis=-1)
         if np.any(imaginary):
-            raise StudentError(f"Your formula is not real at {name} = {ts[np.argmax(imaginary)]:.4g}.")
+            raise StudentError(_("Your formula is not real at {name} = {t:.4g}.").format(name=name, t=ts[np.argmax(imaginary)]))
         return np.ascontiguousarray(values.real)
 
     return Family(evaluate, domain, symbolic=matrix, symbol=symbol)
@@ -204,7 +208,7 @@ def circle_gaps(points, u, w):
         return float(diffs[k]), float(angles[k] + diffs[k] / 2)
 
     gap, missed = largest(psi, 2 * np.pi)
-    gap_mod_pi, _ = largest(psi, np.pi)
+    gap_mod_pi, _where = largest(psi, np.pi)
     return gap, gap_mod_pi, np.pi - gap_mod_pi, missed
 
 
@@ -244,40 +248,44 @@ def verify_family(exercise, answer, u, w, solves, diagnose, residual):
         if code == "non-unit" and abs(norm - 1) < 1e-2:
             return Feedback.wrong(
                 exercise,
-                f"For t = {ts[k]:.4g} your family gives q = {shown} of norm {norm:.8g}: close to 1, but a "
-                "family is checked to 1e-8, so a rounded constant (such as 0.7071 for 1/√2) is not enough.",
+                _("For t = {t:.4g} your family gives q = {shown} of norm {norm:.8g}: close to 1, but a "
+                  "family is checked to 1e-8, so a rounded constant (such as 0.7071 for 1/√2) is not "
+                  "enough.").format(t=ts[k], shown=shown, norm=norm),
                 mistake="rounded",
             )
         return Feedback.wrong(
             exercise,
-            f"For t = {ts[k]:.4g} your family gives q = {shown}, which is not a solution.",
-            hint="" if code else "Check your formula at that parameter by hand.",
+            _("For t = {t:.4g} your family gives q = {shown}, which is not a solution.").format(t=ts[k], shown=shown),
+            hint="" if code else _("Check your formula at that parameter by hand."),
             mistake=code,
         )
-    how = "at every one of the sampled parameters"
+    proved = False
     if family.symbolic is not None and not _has_float(family.symbolic):
         if prove(_residuals_vanish, residual, family.symbolic):
-            how = "symbolically, for every value of the parameter"
+            proved = True
     gap, gap_mod_pi, spread, missed = circle_gaps(qs, u, w)
     example = np.cos(missed) * u + np.sin(missed) * w
     shown = np.array2string(example, precision=4, separator=", ", suppress_small=True)
     if spread < MAX_GAP:
-        return Feedback.wrong(exercise, "Your family gives a single solution (up to rounding).", mistake="only-one")
+        return Feedback.wrong(exercise, _("Your family gives a single solution (up to rounding)."), mistake="only-one")
     if gap > MAX_GAP:
         if gap_mod_pi <= MAX_GAP:
             return Feedback.wrong(
-                exercise, f"Your family misses, for example, q = {shown}: the negatives of its values.",
+                exercise, _("Your family misses, for example, q = {shown}: the negatives of its values.").format(shown=shown),
                 mistake="minus-q",
             )
         return Feedback.wrong(
-            exercise, f"Your family misses solutions, for example q = {shown}.", mistake="incomplete"
+            exercise, _("Your family misses solutions, for example q = {shown}.").format(shown=shown), mistake="incomplete"
         )
-    return Feedback.correct_answer(
-        exercise,
-        f"Every value is a solution (checked {how}) and the family passes through every "
-        f"solution: no arc longer than {MAX_GAP} rad of the solution circle is missed "
-        f"({ts.size} samples).",
-    )
+    if proved:
+        message = _("Every value is a solution (checked symbolically, for every value of the parameter) and the "
+                    "family passes through every solution: no arc longer than {max_gap} rad of the solution circle "
+                    "is missed ({samples} samples).")
+    else:
+        message = _("Every value is a solution (checked at every one of the sampled parameters) and the family "
+                    "passes through every solution: no arc longer than {max_gap} rad of the solution circle is "
+                    "missed ({samples} samples).")
+    return Feedback.correct_answer(exercise, message.format(max_gap=MAX_GAP, samples=ts.size))
 
 
 def _has_float(expr):

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..i18n import N_, translator
 from ._plain import (
     MAX_TERMS,
     Plain,
@@ -38,6 +39,8 @@ from ._plain import (
     undefined_of,
 )
 from ._sandbox import SandboxError, StudentFunction, TimeLimit, run_limited, session
+
+_ = translator("exercises")
 
 __all__ = [
     "Feedback",
@@ -66,95 +69,90 @@ __all__ = [
 #: hint starts with ``MISTAKES[code]``.
 MISTAKES = {
     "scalar-last": (
-        "Your components look like scalar-last order (x, y, z, w). This book "
-        "writes q = (s, v) scalar first: (w, x, y, z)."
+        N_("Your components look like scalar-last order (x, y, z, w). This book writes q = (s, v) "
+          "scalar first: (w, x, y, z).")
     ),
     "degrees": (
-        "It looks as if the angle went in in degrees. numpy's and quatbook's "
-        "trigonometric functions take radians: use np.pi / 2, not 90."
+        N_("It looks as if the angle went in in degrees. numpy's and quatbook's trigonometric functions "
+          "take radians: use np.pi / 2, not 90.")
     ),
     "non-unit": (
-        "Your quaternion is not a unit quaternion. A rotation quaternion has "
-        "norm 1: divide by its norm."
+        N_("Your quaternion is not a unit quaternion. A rotation quaternion has norm 1: divide by its norm.")
     ),
     "inverse": (
-        "This is the inverse rotation: you rotated the other way (q̄ v q "
-        "instead of q v q̄, or the conjugate quaternion, or the transposed matrix)."
+        N_("This is the inverse rotation: you rotated the other way (q̄ v q instead of q v q̄, or the "
+          "conjugate quaternion, or the transposed matrix).")
     ),
     "wrong-order": (
-        "The product is in the wrong order. Quaternion multiplication is not "
-        "commutative: q1 q2 and q2 q1 differ. Applying q1 first and then q2 is "
-        "q2 q1."
+        N_("The product is in the wrong order. Quaternion multiplication is not commutative: q1 q2 and "
+          "q2 q1 differ. Applying q1 first and then q2 is q2 q1.")
     ),
     "half-angle": (
-        "The half angle is missing: the rotation by θ about n is "
-        "q = (cos(θ/2), sin(θ/2) n), because v ↦ q v q̄ turns by twice the "
-        "angle of q."
+        N_("The half angle is missing: the rotation by θ about n is q = (cos(θ/2), sin(θ/2) n), because "
+          "v ↦ q v q̄ turns by twice the angle of q.")
     ),
     "angle-of-q": (
-        "The rotation angle is not the angle α of q = (cos α, n sin α): the map "
-        "v ↦ q v q̄ turns by twice that angle, θ = 2α."
+        N_("The rotation angle is not the angle α of q = (cos α, n sin α): the map v ↦ q v q̄ turns by "
+          "twice that angle, θ = 2α.")
     ),
     "double-angle": (
-        "This turns by half the intended angle: you halved the angle twice. "
-        "q = (cos α, n sin α) already rotates by 2α."
+        N_("This turns by half the intended angle: you halved the angle twice. q = (cos α, n sin α) "
+          "already rotates by 2α.")
     ),
     "long-arc": (
-        "This goes the long way round. When q0 · q1 < 0, take -q1 instead of "
-        "q1, so that the angle between them is at most π/2."
+        N_("This goes the long way round. When q0 · q1 < 0, take -q1 instead of q1, so that the angle "
+          "between them is at most π/2.")
     ),
     "lerp": (
-        "This is linear interpolation (LERP): (1 - t) q0 + t q1 leaves the unit "
-        "sphere and does not move at constant speed."
+        N_("This is linear interpolation (LERP): (1 - t) q0 + t q1 leaves the unit sphere and does not "
+          "move at constant speed.")
     ),
     "nlerp": (
-        "This is normalized LERP: it stays on the unit sphere but does not move "
-        "at constant speed; the angle must grow linearly in t."
+        N_("This is normalized LERP: it stays on the unit sphere but does not move at constant speed; "
+          "the angle must grow linearly in t.")
     ),
     "swapped": (
-        "The two ends are swapped: at t = 0 you should be at q0 and at t = 1 at q1."
+        N_("The two ends are swapped: at t = 0 you should be at q0 and at t = 1 at q1.")
     ),
-    "sign": "A sign is wrong; compare your answer with the definition term by term.",
+    "sign": N_("A sign is wrong; compare your answer with the definition term by term."),
     "transpose": (
-        "This is the transpose of the expected matrix; check which index is the "
-        "row and which the column."
+        N_("This is the transpose of the expected matrix; check which index is the row and which the column.")
     ),
     "incomplete": (
-        "Every value of your family is a solution, but it does not give all of them."
+        N_("Every value of your family is a solution, but it does not give all of them.")
     ),
     "minus-q": (
-        "Both q and -q give the same rotation, so each solution q has a partner -q: "
-        "the family must contain both."
+        N_("Both q and -q give the same rotation, so each solution q has a partner -q: the family must "
+          "contain both.")
     ),
-    "only-one": "You found one solution, but the exercise asks for all of them.",
+    "only-one": N_("You found one solution, but the exercise asks for all of them."),
     "near-zero-angle": (
-        "Your function breaks when the two quaternions (nearly) coincide: sin θ "
-        "is 0 there. Fall back to normalized LERP when θ is tiny."
+        N_("Your function breaks when the two quaternions (nearly) coincide: sin θ is 0 there. Fall "
+          "back to normalized LERP when θ is tiny.")
     ),
     "gimbal-lock": (
-        "Your function fails at gimbal lock (β = ±π/2), where only α - γ or "
-        "α + γ is determined: choose γ = 0 there."
+        N_("Your function fails at gimbal lock (β = ±π/2), where only α - γ or α + γ is determined: "
+          "choose γ = 0 there.")
     ),
     "norm-not-squared": (
-        "You divided by the norm, but the inverse is q̄ / ‖q‖², with the norm squared."
+        N_("You divided by the norm, but the inverse is q̄ / ‖q‖², with the norm squared.")
     ),
     "conjugate-only": (
-        "This is the conjugate q̄. It is the inverse only for unit quaternions; in "
-        "general divide it by ‖q‖²."
+        N_("This is the conjugate q̄. It is the inverse only for unit quaternions; in general divide it by ‖q‖².")
     ),
-    "not-squared": "This is the norm, but the determinant is the norm squared.",
+    "not-squared": N_("This is the norm, but the determinant is the norm squared."),
     "rounded": (
-        "Your numbers are close to the right ones but rounded too coarsely: the checker accepts "
-        "differences up to 0.001. Type exact values, such as np.sqrt(3) / 2 instead of 0.87 (or "
-        "sp.sqrt(3) / 2 in a formula), or at least four decimals."
+        N_("Your numbers are close to the right ones but rounded too coarsely: the checker accepts "
+          "differences up to 0.001. Type exact values, such as np.sqrt(3) / 2 instead of 0.87 (or "
+          "sp.sqrt(3) / 2 in a formula), or at least four decimals.")
     ),
 }
 
 _STATUS_TITLE = {
-    "correct": "Correct",
-    "wrong": "Not yet",
-    "malformed": "Cannot check this answer",
-    "unanswered": "Not answered yet",
+    "correct": N_("Correct"),
+    "wrong": N_("Not yet"),
+    "malformed": N_("Cannot check this answer"),
+    "unanswered": N_("Not answered yet"),
 }
 _STATUS_COLOR = {
     "correct": "#1a7f37",
@@ -218,7 +216,7 @@ class Feedback:
     mistake: str | None = None
 
     @classmethod
-    def correct_answer(cls, exercise, message="Your answer is correct."):
+    def correct_answer(cls, exercise, message=N_("Your answer is correct.")):
         """A feedback for a correct answer.
 
         Examples
@@ -226,7 +224,7 @@ class Feedback:
         >>> Feedback.correct_answer("ex-demo").correct
         True
         """
-        return cls(exercise, "correct", message)
+        return cls(exercise, "correct", _(message))
 
     @classmethod
     def wrong(cls, exercise, message, hint="", mistake=None):
@@ -238,7 +236,7 @@ class Feedback:
         'Your quaternion is not a unit '
         """
         if mistake is not None:
-            hint = f"{MISTAKES[mistake]} {hint}".strip()
+            hint = f"{_(MISTAKES[mistake])} {hint}".strip()
         return cls(exercise, "wrong", message, hint, mistake)
 
     @classmethod
@@ -264,7 +262,7 @@ class Feedback:
         return cls(
             exercise,
             "unanswered",
-            "replace the ... in the cell above by your answer and run it again.",
+            _("replace the ... in the cell above by your answer and run it again."),
         )
 
     @property
@@ -276,9 +274,9 @@ class Feedback:
         return self.correct
 
     def __str__(self):
-        text = f"{_STATUS_MARK[self.status]} {_STATUS_TITLE[self.status]}: {self.message}"
+        text = f"{_STATUS_MARK[self.status]} {_(_STATUS_TITLE[self.status])}: {self.message}"
         if self.hint:
-            text += f"\nHint: {self.hint}"
+            text += "\n" + _("Hint: {hint}").format(hint=self.hint)
         return text
 
     def __repr__(self):
@@ -287,11 +285,12 @@ class Feedback:
     def _repr_html_(self):
         color = _STATUS_COLOR[self.status]
         body = (
-            f"<strong>{_STATUS_MARK[self.status]} {_STATUS_TITLE[self.status]}:</strong> "
+            f"<strong>{_STATUS_MARK[self.status]} {html.escape(_(_STATUS_TITLE[self.status]))}:</strong> "
             f"{html.escape(self.message)}"
         )
         if self.hint:
-            body += f"<br><em>Hint:</em> {html.escape(self.hint)}"
+            label = _("Hint:")
+            body += f"<br><em>{html.escape(label)}</em> {html.escape(self.hint)}"
         return (
             f'<div class="quatbook-feedback quatbook-feedback-{self.status}" '
             f'style="border-left: 4px solid {color}; padding: 0.4em 0.8em; '
@@ -363,7 +362,7 @@ def checker(exercise, prepare=None):
                 feedback = _verdict(exercise, function, answer, args, kwargs)
             text = "".join(printed)
             if text:
-                print(f"Your code printed:\n{text}")
+                print(_("Your code printed:\n{text}").format(text=text))
             return feedback
 
         wrapper.__name__ = function.__name__
@@ -387,13 +386,13 @@ def _verdict(exercise, function, answer, args, kwargs):
         return Feedback.malformed(exercise, str(error))
     except (StudentError, SandboxError) as error:
         mistake = getattr(error, "mistake", None)
-        hint = "" if mistake else "Call your function on that input yourself to see what happens."
+        hint = "" if mistake else _("Call your function on that input yourself to see what happens.")
         return Feedback.wrong(exercise, str(error), hint=hint, mistake=mistake)
     except Exception as error:  # a bug of the checker must not show the student a traceback
         return Feedback.malformed(
             exercise,
-            f"The checker failed on this answer with an internal error ({type(error).__name__}: {error}). "
-            "This is a bug of the checker, not of your answer: please report it.",
+            _("The checker failed on this answer with an internal error ({name}: {error}). This is a "
+              "bug of the checker, not of your answer: please report it.").format(name=type(error).__name__, error=error),
         )
 
 
@@ -408,48 +407,48 @@ def _what_it_is(tree):
 
 def _refuse_leaf(tree, what):
     """Raise the message for a leaf that is not a number (or return if it is one)."""
+    what = _(what)
     head = tree[0]
     if head == "Ellipsis":
         raise Unanswered
     if head == "Bool":
-        raise Malformed(f"Expected {what}, got the truth value {tree[1]}.")
+        raise Malformed(_("Expected {what}, got the truth value {got}.").format(what=what, got=tree[1]))
     if head == "String":
         raise Malformed(
-            f"Expected {what}, got the string {tree[1]!r}. Type the number itself "
-            "(for example np.sqrt(2) / 2), not text: nothing typed as text is evaluated."
+            _("Expected {what}, got the string {got!r}. Type the number itself (for example np.sqrt(2) "
+              "/ 2), not text: nothing typed as text is evaluated.").format(what=what, got=tree[1])
         )
     if head == "None":
-        raise Malformed(f"Expected {what}, got None.")
+        raise Malformed(_("Expected {what}, got None.").format(what=what))
     if head == "Special":
-        raise Malformed("Your answer contains NaN or an infinity; every entry must be a finite number.")
+        raise Malformed(_("Your answer contains NaN or an infinity; every entry must be a finite number."))
     if not is_expression(tree):
-        extra = " Give a list, a tuple or a numpy array of numbers." if head == "Unknown" else ""
-        raise Malformed(f"Expected {what}, got {_what_it_is(tree)}.{extra}")
+        extra = _(" Give a list, a tuple or a numpy array of numbers.") if head == "Unknown" else ""
+        raise Malformed(_("Expected {what}, got {got}.{extra}").format(what=what, got=_what_it_is(tree), extra=extra))
     strangers = undefined_of(tree)
     if strangers:
-        raise Malformed(f"Expected {what}; your answer contains {', '.join(strangers)}, which the checker "
-                        "does not evaluate.")
+        raise Malformed(_("Expected {what}; your answer contains {strangers}, which the checker does not evaluate.").format(what=what, strangers=', '.join(strangers)))
     names = symbols_of(tree)
     if names:
-        raise Malformed(f"Expected {what}, got an expression in {', '.join(sorted(names))}; give its value.")
+        raise Malformed(_("Expected {what}, got an expression in {names}; give its value.").format(what=what, names=', '.join(sorted(names))))
 
 
 def _to_number(tree, allow_complex):
     if tree[0] == "Float" and math.isfinite(tree[1]):
         return tree[1]
-    _refuse_leaf(tree, "numbers")
+    _refuse_leaf(tree, N_("numbers"))
     value = complex(evaluate(tree))
     if not (np.isfinite(value.real) and np.isfinite(value.imag)):
-        raise Malformed("Your answer contains NaN or an infinity (or a number too large for a float); every "
-                        "entry must be a finite number.")
+        raise Malformed(_("Your answer contains NaN or an infinity (or a number too large for a float); every entry "
+          "must be a finite number."))
     if allow_complex:
         return value
     if abs(value.imag) > 1e-12 * max(1.0, abs(value.real)):
-        raise Malformed(f"Expected real numbers, got the complex number {value}.")
+        raise Malformed(_("Expected real numbers, got the complex number {value}.").format(value=value))
     return value.real
 
 
-def as_array(answer, shape, *, what="an array", allow_complex=False):
+def as_array(answer, shape, *, what=N_("an array"), allow_complex=False):
     """Coerce a student's numeric answer to a float (or complex) array of a given shape.
 
     Accepts numbers, lists, tuples, numpy arrays, sympy numbers and matrices
@@ -490,36 +489,40 @@ def as_array(answer, shape, *, what="an array", allow_complex=False):
     ...
     quatbook.exercises._feedback.Malformed: Expected a vector with shape (3,), got shape (2,).
     """
+    what = _(what)
     tree = _tree(answer)
     head = tree[0]
     if head == "Ellipsis":
         raise Unanswered
     if head == "None":
-        raise Malformed(f"Expected {what}, got None. Assign your answer to the variable.")
+        raise Malformed(_("Expected {what}, got None. Assign your answer to the variable.").format(what=what))
     if head == "String":
         raise Malformed(
-            f"Expected {what}, got the string {tree[1]!r}. Enter numbers (a list or a "
-            "numpy array), not text: nothing typed as text is evaluated."
+            _("Expected {what}, got the string {got!r}. Enter numbers (a list or a numpy array), not "
+              "text: nothing typed as text is evaluated.").format(what=what, got=tree[1])
         )
     if head == "Callable":
-        raise Malformed(f"Expected {what}, got a function. Give the values it computes.")
+        raise Malformed(_("Expected {what}, got a function. Give the values it computes.").format(what=what))
     if head in ("Dict", "Set", "Unknown", "TooLarge"):
-        extra = " Give a list, a tuple or a numpy array of numbers." if head == "Unknown" else ""
-        raise Malformed(f"Expected {what}, got {_what_it_is(tree)}.{extra}")
+        extra = _(" Give a list, a tuple or a numpy array of numbers.") if head == "Unknown" else ""
+        raise Malformed(_("Expected {what}, got {got}.{extra}").format(what=what, got=_what_it_is(tree), extra=extra))
     try:
         got, leaves = grid(tree)
     except ValueError:
-        raise Malformed(f"Expected {what}, got a ragged list (rows of different lengths).") from None
+        raise Malformed(_("Expected {what}, got a ragged list (rows of different lengths).").format(what=what)) from None
     if len(got) == 2 and len(shape) == 1 and 1 in got:
         got = (got[0] * got[1],)
     if got != tuple(shape):
-        raise Malformed(f"Expected {what} with shape {tuple(shape)}, got shape {got}.")
+        error = Malformed(_("Expected {what} with shape {shape}, got shape {got}.").format(
+            what=what, shape=tuple(shape), got=got))
+        error.got_shape = got
+        raise error
     dtype = complex if allow_complex else float
     flat = [_to_number(leaf, allow_complex) for leaf in leaves]
     return np.array(flat, dtype=dtype).reshape(shape)
 
 
-def as_quaternion(answer, what="a quaternion (w, x, y, z)"):
+def as_quaternion(answer, what=N_("a quaternion (w, x, y, z)")):
     """Coerce an answer to a quaternion, shape (4,), scalar first.
 
     Examples
@@ -531,16 +534,17 @@ def as_quaternion(answer, what="a quaternion (w, x, y, z)"):
     ...
     quatbook.exercises._feedback.Malformed: Expected a quaternion (w, x, y, z) with shape (4,), got shape (3,). A quaternion has four components, the scalar first.
     """
+    what = _(what)
     try:
         return as_array(answer, (4,), what=what)
     except Malformed as error:
         message = str(error)
-        if "got shape (3,)" in message:
-            message += " A quaternion has four components, the scalar first."
+        if getattr(error, "got_shape", None) == (3,):
+            message += _(" A quaternion has four components, the scalar first.")
         raise Malformed(message) from None
 
 
-def as_vector(answer, what="a vector (x, y, z)", allow_pure_quaternion=True):
+def as_vector(answer, what=N_("a vector (x, y, z)"), allow_pure_quaternion=True):
     """Coerce an answer to a 3-vector; a pure quaternion ``(0, x, y, z)`` is accepted too.
 
     Examples
@@ -552,6 +556,7 @@ def as_vector(answer, what="a vector (x, y, z)", allow_pure_quaternion=True):
     ...
     quatbook.exercises._feedback.Malformed: Expected a vector (x, y, z); got four numbers whose first (scalar) part 1.0 is not 0, so it is not a pure quaternion either.
     """
+    what = _(what)
     plain = Plain(_tree(answer))
     if allow_pure_quaternion:
         try:
@@ -561,14 +566,14 @@ def as_vector(answer, what="a vector (x, y, z)", allow_pure_quaternion=True):
         else:
             if abs(q[0]) > 1e-9:
                 raise Malformed(
-                    f"Expected {what}; got four numbers whose first (scalar) part "
-                    f"{q[0]} is not 0, so it is not a pure quaternion either."
+                    _("Expected {what}; got four numbers whose first (scalar) part {scalar} is not 0, "
+                      "so it is not a pure quaternion either.").format(what=what, scalar=q[0])
                 )
             return q[1:]
     return as_array(plain, (3,), what=what)
 
 
-def as_function(answer, what="a function"):
+def as_function(answer, what=N_("a function")):
     """Check that an answer is a function; return it wrapped to run in a child process (see :mod:`._sandbox`).
 
     Examples
@@ -580,6 +585,7 @@ def as_function(answer, what="a function"):
     ...
     quatbook.exercises._feedback.Malformed: Expected a function, got an integer. Define it with def and assign the function itself (no parentheses).
     """
+    what = _(what)
     if type(answer) is StudentFunction:
         return answer
     tree = describe(answer)
@@ -587,8 +593,7 @@ def as_function(answer, what="a function"):
         raise Unanswered
     if tree[0] != "Callable":
         raise Malformed(
-            f"Expected {what}, got {_what_it_is(tree)}. Define it with def and assign "
-            "the function itself (no parentheses)."
+            _("Expected {what}, got {got}. Define it with def and assign the function itself (no parentheses).").format(what=what, got=_what_it_is(tree))
         )
     return StudentFunction(answer)
 
@@ -608,6 +613,10 @@ def show_input(args):
     '[1., 0.], 0.5'
     """
     return ", ".join(_short(a) for a in args)
+
+
+#: what the child process reports instead of an exception's name (see ``_sandbox``)
+_UNNAMED = (N_("an exception"), N_("an unreadable result"))
 
 
 def call_many(function, argument_lists, time_limit=None):
@@ -637,9 +646,11 @@ def call_many(function, argument_lists, time_limit=None):
             student.close()
     for args, result in zip(argument_lists, results):
         if type(result) is tuple:
-            _, name, message = result
+            _kind, name, message = result
+            if name in _UNNAMED:  # the child's words for an exception without a readable name
+                name = _(name)
             detail = f" ({message})" if message else ""
-            raise StudentError(f"Your function raised {name}{detail} for the input {show_input(args)}.")
+            raise StudentError(_("Your function raised {name}{detail} for the input {input}.").format(name=name, detail=detail, input=show_input(args)))
     return results
 
 
@@ -679,24 +690,25 @@ def as_returned(value, shape, what, context):
     ...
     quatbook.exercises._feedback.StudentError: For the identity matrix your function returned None, not three angles. Does it end with a return statement?
     """
+    what = _(what)
     tree = _tree(value)
     if tree[0] == "Ellipsis":
         raise Unanswered
     if tree[0] == "None":
         raise StudentError(
-            f"{context} your function returned None, not {what}. Does it end with a return statement?"
+            _("{context} your function returned None, not {what}. Does it end with a return statement?").format(context=context, what=what)
         )
     try:
         return as_array(Plain(tree), shape, what=what)
     except Malformed as error:
-        raise StudentError(f"{context} your function returned something unusable: {error}") from None
+        raise StudentError(_("{context} your function returned something unusable: {error}").format(context=context, error=error)) from None
 
 
 _RELATIONS = {"Equality", "Unequality", "StrictLessThan", "LessThan", "StrictGreaterThan", "GreaterThan",
               "BooleanTrue", "BooleanFalse", "And", "Or", "Not"}
 
 
-def as_sympy(answer, names=None, what="a sympy expression"):
+def as_sympy(answer, names=None, what=N_("a sympy expression")):
     """Rebuild a student's sympy answer from allowed nodes only: an expression, or a Matrix for a list or matrix.
 
     Nothing is evaluated or compiled: the answer is read as a plain tree and
@@ -728,6 +740,7 @@ def as_sympy(answer, names=None, what="a sympy expression"):
     ...
     quatbook.exercises._feedback.Malformed: Expected a sympy expression; yours contains the undefined function 'f', which the checker does not evaluate. Use sympy's own functions (sin, cos, sqrt, exp, ...) and symbols.
     """
+    what = _(what)
     import sympy
 
     tree = _tree(answer)
@@ -735,58 +748,58 @@ def as_sympy(answer, names=None, what="a sympy expression"):
     if head == "Ellipsis":
         raise Unanswered
     if head == "None":
-        raise Malformed(f"Expected {what}, got None.")
+        raise Malformed(_("Expected {what}, got None.").format(what=what))
     if head == "String":
         raise Malformed(
-            f"Expected {what}, got the string {tree[1]!r}. Build the expression from sympy "
-            "symbols, e.g. t = sympy.Symbol('t'); answer = sympy.cos(t) (text is not evaluated)."
+            _("Expected {what}, got the string {got!r}. Build the expression from sympy symbols, e.g. "
+              "t = sympy.Symbol('t'); answer = sympy.cos(t) (text is not evaluated).").format(what=what, got=tree[1])
         )
     if head == "Bool":
-        raise Malformed(f"Expected {what}, got the truth value {tree[1]}.")
+        raise Malformed(_("Expected {what}, got the truth value {got}.").format(what=what, got=tree[1]))
     if head == "Unknown" and tree[1].startswith("the sympy object ") and tree[1][17:] in _RELATIONS:
-        raise Malformed(f"Expected {what}, got an equation or truth value ({tree[1][17:]}); give the expression "
-                        "itself.")
+        raise Malformed(_("Expected {what}, got an equation or truth value ({relation}); give the expression itself.").format(what=what, relation=tree[1][17:]))
     if head == "TooLarge":
-        raise Malformed(f"Your answer is too large to check: {tree[1]}.")
+        raise Malformed(_("Your answer is too large to check: {got}.").format(got=tree[1]))
     if head in ("List", "Tuple", "Array", "Matrix", "Quaternion"):
         try:
             shape, leaves = grid(tree)
         except ValueError:
             shape, leaves = None, []
         if shape is None or len(shape) not in (1, 2) or not leaves:
-            raise Malformed(f"Expected {what}, got a list or array that is not a matrix of sympy expressions.")
+            raise Malformed(_("Expected {what}, got a list or array that is not a matrix of sympy expressions.").format(what=what))
     elif is_expression(tree):
         shape, leaves = None, [tree]
     else:
-        raise Malformed(f"Expected {what}, got {_what_it_is(tree)}.")
+        raise Malformed(_("Expected {what}, got {got}.").format(what=what, got=_what_it_is(tree)))
     for leaf in leaves:
         if leaf[0] == "Unknown" and leaf[1].startswith("the sympy object ") and leaf[1][17:] in _RELATIONS:
-            raise Malformed(f"Expected {what}; an entry is an equation or truth value, not an expression.")
+            raise Malformed(_("Expected {what}; an entry is an equation or truth value, not an expression.").format(what=what))
         if not is_expression(leaf):
-            raise Malformed(f"Expected {what}; an entry is {_what_it_is(leaf)}.")
+            raise Malformed(_("Expected {what}; an entry is {got}.").format(what=what, got=_what_it_is(leaf)))
     strangers = [s for leaf in leaves for s in undefined_of(leaf)]
     if strangers:
-        raise Malformed(f"Expected {what}; yours contains {', '.join(dict.fromkeys(strangers))}, which the "
-                        "checker does not evaluate. Use sympy's own functions (sin, cos, sqrt, exp, ...) and symbols.")
+        raise Malformed(_("Expected {what}; yours contains {strangers}, which the checker does not evaluate. Use "
+          "sympy's own functions (sin, cos, sqrt, exp, ...) and symbols.").format(what=what, strangers=', '.join(dict.fromkeys(strangers))))
     found = set().union(*(symbols_of(leaf) for leaf in leaves))
     if names is not None:
         unknown = sorted(found - set(names))
         if unknown:
-            raise Malformed(f"Use only the symbols {', '.join(names)}; yours contains {', '.join(unknown)}.")
+            raise Malformed(_("Use only the symbols {names}; yours contains {unknown}.").format(names=', '.join(names), unknown=', '.join(unknown)))
     else:
         names = {name: sympy.Symbol(name, real=True) for name in found}
     size = max(terms(leaf) for leaf in leaves)
     if size > MAX_TERMS:
         raise Malformed(
-            f"Your expression is too large to check: expanded, it would have about {size} terms (the checker "
-            f"stops at {MAX_TERMS}). Simplify it first, for example with sympy.simplify or sympy.factor."
+            _("Your expression is too large to check: expanded, it would have about {size} terms (the "
+              "checker stops at {max_terms}). Simplify it first, for example with sympy.simplify or "
+              "sympy.factor.").format(size=size, max_terms=MAX_TERMS)
         )
     try:
         entries = [to_sympy(leaf, names) for leaf in leaves]
     except ValueError as error:
         if "too large" in str(error):
-            raise Malformed("Your expression is too large to check: it has a power with a huge exponent.") from None
-        raise Malformed(f"Expected {what}; yours contains NaN or an infinity (a division by zero?).") from None
+            raise Malformed(_("Your expression is too large to check: it has a power with a huge exponent.")) from None
+        raise Malformed(_("Expected {what}; yours contains NaN or an infinity (a division by zero?).").format(what=what)) from None
     if shape is None:
         return entries[0]
     if len(shape) == 1:
@@ -920,6 +933,6 @@ def near_miss(got, expected, tol, labels, near=0.05):
     diff = np.abs(got - expected)
     if not np.all(np.isfinite(diff)) or diff.max() <= tol or diff.max() > near:
         return None
-    parts = [f"your {labels[k]} = {got[k].real:.6g}, the exact value is {exact_words(expected[k].real)}"
-             for k in np.nonzero(diff > tol)[0][:4]]
-    return "Close, but not exact: " + "; ".join(parts) + "."
+    parts = [_("your {label} = {got:.6g}, the exact value is {exact}").format(
+        label=labels[k], got=got[k].real, exact=exact_words(expected[k].real)) for k in np.nonzero(diff > tol)[0][:4]]
+    return _("Close, but not exact: {entries}.").format(entries="; ".join(parts))

@@ -31,10 +31,15 @@ from __future__ import annotations
 
 import functools
 import math
+import re
 import sys
 import types
 
 import numpy as np
+
+from ..i18n import N_, translator
+
+_ = translator("exercises")
 
 __all__ = ["Plain", "describe", "validate", "grid", "evaluate", "to_sympy", "terms", "in_words", "symbols_of",
            "FUNCTIONS", "MAX_NODES", "MAX_TERMS"]
@@ -355,6 +360,34 @@ def _is_int(text):
     return 0 < len(text) <= MAX_DIGITS + 1 and (text.isdigit() or (text[0] == "-" and text[1:].isdigit()))
 
 
+#: what :func:`describe` writes into a leaf (plain English data, also from a child process), and how
+#: :func:`in_words` says it in the language in use
+_DESCRIBED = [
+    (re.compile(r"an object of type (?P<name>.*)", re.S), N_("an object of type {name}")),
+    (re.compile(r"callable object of type (?P<name>.*)", re.S), N_("callable object of type {name}")),
+    (re.compile(r"an array of dtype (?P<dtype>.*)", re.S), N_("an array of dtype {dtype}")),
+    (re.compile(r"the sympy object (?P<name>.*)", re.S), N_("the sympy object {name}")),
+    (re.compile(r"a symbol without a name"), N_("a symbol without a name")),
+    (re.compile(r"more than (?P<count>\d+) numbers or terms"), N_("more than {count} numbers or terms")),
+    (re.compile(r"nested too deeply"), N_("nested too deeply")),
+    (re.compile(r"an integer with more than (?P<digits>\d+) digits"), N_("an integer with more than {digits} digits")),
+    (re.compile(r"a fraction with more than (?P<digits>\d+) digits"), N_("a fraction with more than {digits} digits")),
+]
+
+
+def described(text):
+    """One of :func:`describe`'s phrases (``["Unknown", "an object of type Foo"]``) in the language in use.
+
+    >>> described("an object of type Foo"), described("something else")
+    ('an object of type Foo', 'something else')
+    """
+    for pattern, message in _DESCRIBED:
+        match = pattern.fullmatch(text)
+        if match:
+            return _(message).format(**match.groupdict())
+    return text
+
+
 def in_words(tree):
     """How to name what a leaf or container is, in a message: "an integer", "a list of 3 items", ...
 
@@ -362,34 +395,41 @@ def in_words(tree):
     --------
     >>> in_words(describe(3)), in_words(describe(np.zeros((2, 5)))), in_words(describe({"w": 1}))
     ('an integer', 'an array of shape (2, 5)', 'a dictionary')
+    >>> in_words(describe([1])), in_words(describe((1, 2))), in_words(describe([]))
+    ('a list of 1 item', 'a tuple of 2 items', 'an empty list')
     """
     head = tree[0]
     if head in ("List", "Tuple"):
         n = len(tree) - 1
-        noun = "list" if head == "List" else "tuple"
-        return f"an empty {noun}" if n == 0 else f"a {noun} of {n} item{'s' if n != 1 else ''}"
+        if head == "List":
+            return _("an empty list") if n == 0 else _("a list of 1 item") if n == 1 else \
+                _("a list of {n} items").format(n=n)
+        return _("an empty tuple") if n == 0 else _("a tuple of 1 item") if n == 1 else \
+            _("a tuple of {n} items").format(n=n)
     if head == "Array":
-        return f"an array of shape {tuple(tree[1])}"
+        return _("an array of shape {shape}").format(shape=tuple(tree[1]))
     if head == "Matrix":
-        return f"a {tree[1][0]}×{tree[1][1]} sympy Matrix"
+        return _("a {rows}×{cols} sympy Matrix").format(rows=tree[1][0], cols=tree[1][1])
     words = {
-        "None": "None", "Ellipsis": "...", "Dict": "a dictionary", "Set": "a set", "Float": "a number",
-        "Integer": "an integer", "Rational": "a fraction", "Complex": "a complex number", "Constant": "a constant",
-        "Quaternion": "a sympy Quaternion", "Symbol": "a symbol", "Special": "NaN or an infinity",
+        "None": "None", "Ellipsis": "...", "Dict": N_("a dictionary"), "Set": N_("a set"), "Float": N_("a number"),
+        "Integer": N_("an integer"), "Rational": N_("a fraction"), "Complex": N_("a complex number"),
+        "Constant": N_("a constant"), "Quaternion": N_("a sympy Quaternion"), "Symbol": N_("a symbol"),
+        "Special": N_("NaN or an infinity"),
     }
     if head in words:
-        return words[head]
+        return _(words[head]) if head not in ("None", "Ellipsis") else words[head]
     if head == "Bool":
-        return f"the truth value {tree[1]}"
+        return _("the truth value {value}").format(value=tree[1])
     if head == "String":
-        return f"the string {tree[1]!r}"
+        return _("the string {text!r}").format(text=tree[1])
     if head == "Callable":
-        return f"a {tree[1]}"
+        return _("a function") if tree[1] == "function" else _("a {kind}").format(kind=described(tree[1]))
     if head in ("Unknown", "TooLarge"):
-        return tree[1] if head == "Unknown" else f"something too large to check ({tree[1]})"
+        return described(tree[1]) if head == "Unknown" else \
+            _("something too large to check ({reason})").format(reason=described(tree[1]))
     if head == "Undefined":
-        return f"the undefined function {tree[1]}"
-    return "an expression"
+        return _("the undefined function {name}").format(name=tree[1])
+    return _("an expression")
 
 
 def symbols_of(tree, found=None):

@@ -40,16 +40,19 @@ import dataclasses
 import re
 from typing import Any, Callable
 
+from ..i18n import N_, translator
 from ._feedback import Feedback, Malformed, Unanswered
 from ._plain import describe, in_words
 from ._sandbox import TimeLimit, run_limited
+
+_ = translator("exercises")
 
 __all__ = ["Derivation", "check_derivation", "prepare", "step_residuals", "MAX_LINES", "MAX_LINE_CHARS"]
 
 #: Most lines a derivation may have, and most characters per line.
 MAX_LINES = 40
 MAX_LINE_CHARS = 1500
-_METHODS = ("expand", "Groebner", "trig substitution")
+_METHODS = (N_("expand"), N_("Groebner"), N_("trig substitution"))
 _SHOWN = 400  # characters of a residual shown
 
 
@@ -101,13 +104,13 @@ def _residual(a, b, method, hypotheses):
     if a_matrix != b_matrix:
         m, other = (a, b) if a_matrix else (b, a)
         if m.shape != (4, 1):
-            return None, f"a {m.shape[0]}x{m.shape[1]} matrix beside a number"
+            return None, _("a {rows}x{cols} matrix beside a number").format(rows=m.shape[0], cols=m.shape[1])
         other = sp.Matrix([other, 0, 0, 0])
         a, b = (m, other) if a_matrix else (other, m)
     trig = method != "expand"
     if isinstance(a, sp.MatrixBase):
         if a.shape != b.shape:
-            return None, f"shapes {a.shape} and {b.shape} differ"
+            return None, _("shapes {first} and {second} differ").format(first=a.shape, second=b.shape)
         return [reduce_residual(sp.expand(x - y), hypotheses, trig=trig) for x, y in zip(a, b)], None
     return [reduce_residual(sp.expand(a - b), hypotheses, trig=trig)], None
 
@@ -189,50 +192,64 @@ def step_residuals(derivation, lines):
         try:
             parsed, ops, ideal = parse_relations(body, env)
         except NotationError as error:
-            return {"status": "malformed", "message": f"Line {number} cannot be read: {error}."}
+            return {"status": "malformed",
+                    "message": _("Line {number} cannot be read: {error}.").format(number=number, error=error)}
         if ideal is not None or any(op != "=" for op in ops) or any(isinstance(v, tuple) for v in parsed):
             return {"status": "malformed",
-                    "message": f"Line {number} has a relation other than '=' (or a ±); write equal expressions only."}
+                    "message": _("Line {number} has a relation other than '=' (or a ±); write equal expressions "
+                                 "only.").format(number=number)}
         values.extend(parsed)
         pieces = _top_level_pieces(body)
         texts.extend(pieces if len(pieces) == len(parsed) else [f"{body} [{k}]" for k in range(len(parsed))])
     hyps = tuple(derivation.hypotheses())
-    under = f" (modulo {derivation.hypotheses_text})" if derivation.hypotheses_text else ""
+    under = _(" (modulo {hypotheses})").format(hypotheses=derivation.hypotheses_text) \
+        if derivation.hypotheses_text else ""
     ends = parse_relations(derivation.start, env)[0][0], parse_relations(derivation.goal, env)[0][0]
     for where, value, end, tex in (("first", values[0], ends[0], derivation.start),
                                    ("last", values[-1], ends[1], derivation.goal)):
         residual, problem = _residual(value, end, "expand", ())
         if problem or any(e != 0 for e in residual):
-            return {"status": "wrong", "message": f"Your {where} line is not {tex} (as TeX: {tex!r}).",
-                    "hint": f"A derivation starts at {derivation.start} and ends at {derivation.goal}."}
+            message = _("Your first line is not {tex} (as TeX: {tex!r}).") if where == "first" else \
+                _("Your last line is not {tex} (as TeX: {tex!r}).")
+            return {"status": "wrong", "message": message.format(tex=tex),
+                    "hint": _("A derivation starts at {start} and ends at {goal}.").format(
+                        start=derivation.start, goal=derivation.goal)}
     for k in range(len(values) - 1):
         residual, problem = _residual(values[k], values[k + 1], derivation.method, hyps)
         if problem:
-            return {"status": "wrong", "message": f"Line {k + 2} cannot equal line {k + 1}: {problem}."}
+            return {"status": "wrong", "message": _("Line {line} cannot equal line {previous}: {problem}.").format(
+                line=k + 2, previous=k + 1, problem=problem)}
         if any(e != 0 for e in residual):
             return {"status": "wrong",
-                    "message": f"Line {k + 2} does not follow from line {k + 1}: their difference "
-                               f"(line {k + 1}) - (line {k + 2}) reduces to {_shown(residual)}, not 0{under}.",
-                    "hint": f"Redo the step from line {k + 1} to line {k + 2}; every step before it follows."}
+                    "message": _("Line {line} does not follow from line {previous}: their difference (line "
+                                 "{previous}) - (line {line}) reduces to {residual}, not 0{modulo}.").format(
+                        line=k + 2, previous=k + 1, residual=_shown(residual), modulo=under),
+                    "hint": _("Redo the step from line {previous} to line {line}; every step before it "
+                              "follows.").format(line=k + 2, previous=k + 1)}
     steps = [k for k in range(len(texts) - 1) if not same_formula(texts[k], texts[k + 1])]
     needed = derivation.min_lines - 1
     if len(steps) < needed:
         idle = len(texts) - 1 - len(steps)
-        rewritten = (f" ({'one line only rewrites' if idle == 1 else f'{idle} lines only rewrite'} the line before "
-                     "it: new spacing or braces are not a step)") if idle else ""
+        rewritten = "" if not idle else \
+            _(" (one line only rewrites the line before it: new spacing or braces are not a step)") if idle == 1 else \
+            _(" ({idle} lines only rewrite the line before it: new spacing or braces are not a step)").format(idle=idle)
         if len(steps) <= 1:
-            where = f", line {steps[0] + 1} to line {steps[0] + 2}" if steps and len(texts) > 2 else ""
-            message = (f"Your derivation goes from the start to the goal in a single step{where}{rewritten}. The "
-                       "ledger confirms that the two ends are equal, but that is the claim itself: one step proves "
-                       f"nothing step by step, so show your work: write at least {derivation.min_lines} lines, "
-                       f"{needed} steps, each changing one thing.")
+            where = _(", line {first} to line {second}").format(first=steps[0] + 1, second=steps[0] + 2) \
+                if steps and len(texts) > 2 else ""
+            message = _("Your derivation goes from the start to the goal in a single step{where}{rewritten}. The "
+                        "ledger confirms that the two ends are equal, but that is the claim itself: one step proves "
+                        "nothing step by step, so show your work: write at least {min_lines} lines, {needed} steps, "
+                        "each changing one thing.").format(where=where, rewritten=rewritten,
+                                                           min_lines=derivation.min_lines, needed=needed)
         else:
-            message = (f"Every step follows, but show your work: write at least {derivation.min_lines} lines, "
-                       f"{needed} real steps between the start and the goal (you have {len(steps)}){rewritten}.")
+            message = _("Every step follows, but show your work: write at least {min_lines} lines, {needed} real "
+                        "steps between the start and the goal (you have {steps}){rewritten}.").format(
+                min_lines=derivation.min_lines, needed=needed, steps=len(steps), rewritten=rewritten)
         return {"status": "wrong", "message": message,
-                "hint": "Each line should change one thing: expand one product, or use one identity."}
-    return {"status": "correct", "message": f"Each of the {len(values) - 1} steps follows{under}, checked by the "
-                                            f"ledger's procedure ({derivation.method})."}
+                "hint": _("Each line should change one thing: expand one product, or use one identity.")}
+    return {"status": "correct", "message": _("Each of the {count} steps follows{modulo}, checked by the ledger's "
+                                              "procedure ({method}).").format(count=len(values) - 1, modulo=under,
+                                                                               method=_(derivation.method))}
 
 
 def _lines_of(answer):
@@ -245,22 +262,25 @@ def _lines_of(answer):
     elif type(answer) in (list, tuple):
         items = list(answer)
     else:
-        raise Malformed(f"Expected a derivation: a list of strings, one formula per line, such as "
-                        f"[r'(x + 1)^2', r'x^2 + 2x + 1']; got {in_words(describe(answer))}.")
+        raise Malformed(_("Expected a derivation: a list of strings, one formula per line, such as "
+                          "[r'(x + 1)^2', r'x^2 + 2x + 1']; got {got}.").format(got=in_words(describe(answer))))
     if not items:
-        raise Malformed("Expected a derivation: a list of strings, one formula per line; got an empty list.")
+        raise Malformed(_("Expected a derivation: a list of strings, one formula per line; got an empty list."))
     if len(items) > MAX_LINES:
-        raise Malformed(f"Expected at most {MAX_LINES} lines, got {len(items)}.")
+        raise Malformed(_("Expected at most {max_lines} lines, got {count}.").format(max_lines=MAX_LINES,
+                                                                                  count=len(items)))
     for number, item in enumerate(items, 1):
         if item is Ellipsis:
             raise Unanswered
         if type(item) is not str:
-            raise Malformed(f"Line {number} is {in_words(describe(item))}, not a string: write each line as TeX "
-                            "text, such as r'\\|q\\|^2' (it is read, not evaluated).")
+            raise Malformed(_("Line {number} is {got}, not a string: write each line as TeX text, such as "
+                              "r'\\|q\\|^2' (it is read, not evaluated).").format(number=number,
+                                                                                 got=in_words(describe(item))))
         if len(item) > MAX_LINE_CHARS:
-            raise Malformed(f"Line {number} has {len(item)} characters; at most {MAX_LINE_CHARS} are read.")
+            raise Malformed(_("Line {number} has {count} characters; at most {max_chars} are read.").format(
+                number=number, count=len(item), max_chars=MAX_LINE_CHARS))
         if not item.strip():
-            raise Malformed(f"Line {number} is empty.")
+            raise Malformed(_("Line {number} is empty.").format(number=number))
     return [str(item) for item in items]
 
 
@@ -283,8 +303,8 @@ def check_derivation(derivation: Derivation, answer: Any) -> Feedback:
     try:
         verdict = run_limited(step_residuals, derivation, lines)
     except TimeLimit:
-        return Feedback.wrong(derivation.exercise, "The checker ran out of time on this derivation.",
-                              "Write shorter lines: expand one product at a time.")
+        return Feedback.wrong(derivation.exercise, _("The checker ran out of time on this derivation."),
+                              _("Write shorter lines: expand one product at a time."))
     if verdict["status"] == "malformed":
         raise Malformed(verdict["message"])
     if verdict["status"] == "correct":

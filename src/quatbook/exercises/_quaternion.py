@@ -10,7 +10,10 @@ import numpy as np
 
 import quatbook as qb
 
+from ..i18n import translator
 from ._feedback import Feedback, near_miss
+
+_ = translator("exercises")
 
 __all__ = ["close_up_to_sign", "axis_angle_variants", "diagnose_quaternion"]
 
@@ -98,10 +101,10 @@ def diagnose_quaternion(exercise, q, expected, variants=(), tol=1e-3, sign_free=
 
     size = _norm(q)
     if size == 0:
-        return Feedback.wrong(exercise, "Your quaternion is zero; it does not describe any rotation.")
+        return Feedback.wrong(exercise, _("Your quaternion is zero; it does not describe any rotation."))
     unit = q / size
     if same(q, expected):
-        return Feedback.correct_answer(exercise, "This is the right quaternion.")
+        return Feedback.correct_answer(exercise, _("This is the right quaternion."))
     for target in (expected, -expected) if sign_free else (expected,):
         close = near_miss(q, target, tol, "wxyz")
         if close:
@@ -109,22 +112,22 @@ def diagnose_quaternion(exercise, q, expected, variants=(), tol=1e-3, sign_free=
     if same(unit, expected):
         return Feedback.wrong(
             exercise,
-            f"Your quaternion has norm {size:.4g}; divided by its norm it would be right.",
+            _("Your quaternion has norm {size:.4g}; divided by its norm it would be right.").format(size=size),
             mistake="non-unit",
         )
     if same(np.roll(unit, 1), expected):
-        return Feedback.wrong(exercise, "The right numbers, in the wrong order.", mistake="scalar-last")
+        return Feedback.wrong(exercise, _("The right numbers, in the wrong order."), mistake="scalar-last")
     for code, variant in variants:
         if same(unit, variant):
-            return Feedback.wrong(exercise, "This is not the quaternion asked for.", mistake=code)
+            return Feedback.wrong(exercise, _("This is not the quaternion asked for."), mistake=code)
     if abs(size - 1) > tol:
         return Feedback.wrong(
-            exercise, f"Your quaternion has norm {size:.4g}, not 1, and is not the one asked for.",
+            exercise, _("Your quaternion has norm {size:.4g}, not 1, and is not the one asked for.").format(size=size),
             mistake="non-unit",
         )
     return Feedback.wrong(
         exercise,
-        "This unit quaternion describes a different rotation.",
-        "Write the rotation as q = (cos(θ/2), sin(θ/2) n) with a unit axis n and check "
-        "it with quatbook.rotate on a vector.",
+        _("This unit quaternion describes a different rotation."),
+        _("Write the rotation as q = (cos(θ/2), sin(θ/2) n) with a unit axis n and check it with "
+          "quatbook.rotate on a vector."),
     )

@@ -18,8 +18,11 @@ from typing import Callable
 
 import numpy as np
 
+from ..i18n import N_, translator
 from ._feedback import Feedback, Malformed, as_array
 from ._plain import Plain, describe, in_words
+
+_ = translator("exercises")
 
 __all__ = ["WrongClaim", "check_counterexample", "MARGIN", "PARTS"]
 
@@ -28,12 +31,12 @@ MARGIN = 1e-6
 
 #: The kinds of part: shape, and how to name it.
 PARTS = {
-    "unit quaternion": ((4,), "a nonzero quaternion (w, x, y, z); it is normalized"),
-    "quaternion": ((4,), "a quaternion (w, x, y, z)"),
-    "vector": ((3,), "a vector (x, y, z)"),
-    "angles": ((3,), "three angles (α, β, γ) in radians"),
-    "number": ((), "a number"),
-    "parameter": ((), "a parameter t with 0 ≤ t ≤ 1"),
+    "unit quaternion": ((4,), N_("a nonzero quaternion (w, x, y, z); it is normalized")),
+    "quaternion": ((4,), N_("a quaternion (w, x, y, z)")),
+    "vector": ((3,), N_("a vector (x, y, z)")),
+    "angles": ((3,), N_("three angles (α, β, γ) in radians")),
+    "number": ((), N_("a number")),
+    "parameter": ((), N_("a parameter t with 0 ≤ t ≤ 1")),
 }
 
 
@@ -76,25 +79,24 @@ def _values(claim, answer):
     elif tree[0] in ("Tuple", "List", "Array") and len(tree) == n + 1 and tree[0] != "Array":
         items = tree[1:]
     else:
-        raise Malformed(f"Expected a counterexample {claim.example()}: {n} parts, got {in_words(tree)}.")
+        raise Malformed(_("Expected a counterexample {example}: {n} parts, got {got}.").format(example=claim.example(), n=n, got=in_words(tree)))
     values = []
     for (name, kind), item in zip(claim.parts, items):
         shape, what = PARTS[kind]
-        value = as_array(Plain(item), shape, what=f"{name}: {what}")
+        value = as_array(Plain(item), shape, what=f"{name}: {_(what)}")
         if kind == "unit quaternion":
             norm = np.linalg.norm(value)
             if not np.isfinite(norm) or norm < 1e-9 or norm > 1e12:
-                raise Malformed(f"{name} must be a nonzero quaternion of moderate size (it is normalized); "
-                                f"got norm {norm:.3g}.")
+                raise Malformed(_("{name} must be a nonzero quaternion of moderate size (it is normalized); got norm {norm:.3g}.").format(name=name, norm=norm))
             value = value / norm
         elif kind == "parameter":
             if not 0 <= float(value) <= 1:
-                raise Malformed(f"{name} must lie in [0, 1], got {float(value):.6g}.")
+                raise Malformed(_("{name} must lie in [0, 1], got {value:.6g}.").format(name=name, value=float(value)))
             value = float(value)
         elif kind == "number":
             value = float(value)
         if np.max(np.abs(value), initial=0.0) > 1e6:
-            raise Malformed(f"{name} is too large ({np.max(np.abs(value)):.3g}); use numbers below 10^6.")
+            raise Malformed(_("{name} is too large ({largest:.3g}); use numbers below 10^6.").format(name=name, largest=np.max(np.abs(value))))
         values.append(value)
     return values
 
@@ -114,18 +116,16 @@ def check_counterexample(claim: WrongClaim, answer) -> Feedback:
     values = _values(claim, answer)
     outside = claim.check(*values)
     if outside:
-        return Feedback.wrong(claim.exercise, f"These data are outside the claim: {outside}",
-                              "Choose data that satisfy the claim's premises.")
+        return Feedback.wrong(claim.exercise, _("These data are outside the claim: {outside}").format(outside=outside),
+                              _("Choose data that satisfy the claim's premises."))
     left, right = (np.asarray(side, dtype=float) for side in claim.sides(*values))
     if not (np.all(np.isfinite(left)) and np.all(np.isfinite(right))):
-        return Feedback.wrong(claim.exercise, "One side of the claim is undefined for these data.",
-                              "Choose data where both sides have a value.")
+        return Feedback.wrong(claim.exercise, _("One side of the claim is undefined for these data."),
+                              _("Choose data where both sides have a value."))
     gap = float(np.max(np.abs(left - right)))
     scale = 1.0 + float(max(np.max(np.abs(left)), np.max(np.abs(right))))
     shown = [np.array2string(np.atleast_1d(x), precision=4, separator=", ", suppress_small=True) for x in (left, right)]
     if gap <= MARGIN * scale:
-        return Feedback.wrong(claim.exercise, f"For your data both sides are {shown[0]}: the claim holds there, "
-                                              "so it is not a counterexample.",
-                              f"The claim happens to hold when {claim.holds_when}; choose data away from that.")
-    return Feedback.correct_answer(claim.exercise, f"A counterexample: the claim's two sides are {shown[0]} and "
-                                                   f"{shown[1]} for your data.")
+        return Feedback.wrong(claim.exercise, _("For your data both sides are {left}: the claim holds there, so it is not a counterexample.").format(left=shown[0]),
+                              _("The claim happens to hold when {holds_when}; choose data away from that.").format(holds_when=_(claim.holds_when)))
+    return Feedback.correct_answer(claim.exercise, _("A counterexample: the claim's two sides are {left} and {right} for your data.").format(left=shown[0], right=shown[1]))

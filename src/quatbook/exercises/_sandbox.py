@@ -51,7 +51,10 @@ import warnings
 
 import numpy as np
 
+from ..i18n import translator
 from ._plain import Garbled, Plain, describe, validate
+
+_ = translator("exercises")
 
 __all__ = ["TIME_LIMIT", "CALL_TIME_LIMIT", "MEMORY_LIMIT", "METHOD", "SandboxError", "TimeLimit",
            "StudentFunction", "session", "run_limited", "remaining"]
@@ -406,17 +409,17 @@ class StudentFunction:
         except _Timeout:
             pending = show(argument_lists[len(results)])
             if self._deadline() - time.monotonic() <= 0.01:
-                message = (f"Your function used up the {self._limit():g} s that one check may take: it was called "
-                           f"{self.calls} times and had not returned for the input {pending}.")
+                message = (_("Your function used up the {limit:g} s that one check may take: it was called "
+                  "{calls} times and had not returned for the input {pending}.").format(limit=self._limit(), calls=self.calls, pending=pending))
             else:
-                message = (f"Your function did not return within {CALL_TIME_LIMIT:g} s for the input {pending}. "
-                           "Is there a loop that never ends?")
+                message = (_("Your function did not return within {limit:g} s for the input {pending}. Is there a "
+                  "loop that never ends?").format(limit=CALL_TIME_LIMIT, pending=pending))
             self._stop(message)
         except _Died:
-            self._stop(f"Your function ended the checker's process for the input {show(argument_lists[len(results)])}"
-                       f"{self._how_it_ended()}. Does it call exit() or os._exit()?")
+            self._stop(_("Your function ended the checker's process for the input {input}{how}. Does it call "
+              "exit() or os._exit()?").format(input=show(argument_lists[len(results)]), how=self._how_it_ended()))
         except _Garbled:
-            self._stop("Your function's results could not be read back (it wrote into the checker's pipe).")
+            self._stop(_("Your function's results could not be read back (it wrote into the checker's pipe)."))
         return results
 
     def call(self, *args):
@@ -453,9 +456,9 @@ class StudentFunction:
             return ""
         self.pid = None
         if os.WIFSIGNALED(status):
-            return f" (it was killed by signal {os.WTERMSIG(status)})"
+            return _(" (it was killed by signal {signal})").format(signal=os.WTERMSIG(status))
         if os.WIFEXITED(status):
-            return f" (with exit code {os.WEXITSTATUS(status)})"
+            return _(" (with exit code {code})").format(code=os.WEXITSTATUS(status))
         return ""
 
     def _stop(self, message):
@@ -474,7 +477,7 @@ class StudentFunction:
         if self._thread is not None:
             self._requests.put(None)
             self._thread = None
-        self.dead = self.dead or "The function's process was closed."
+        self.dead = self.dead or _("The function's process was closed.")
 
 
 class _Timeout(Exception):

@@ -29,6 +29,7 @@ import numpy as np
 
 import quatbook as qb
 
+from ..i18n import N_, translator
 from ._feedback import (
     Feedback,
     Malformed,
@@ -47,6 +48,8 @@ from ._plain import describe, in_words
 from ._proof import Derivation, check_derivation, prepare
 from ._refute import WrongClaim, check_counterexample
 from ._seeded import rng
+
+_ = translator("exercises")
 
 __all__ = ["check_product", "check_inverse", "check_multiply_function", "check_units_table", "check_square_roots",
            "check_norm_proof", "check_commute", "product_numbers", "check_product_fresh", "UNITS", "P", "Q"]
@@ -86,33 +89,33 @@ def check_product(answer):
     answer = as_quaternion(answer)
     expected = qb.multiply(P, Q)
     if np.allclose(answer, expected, atol=TOL):
-        return Feedback.correct_answer(exercise, f"p q = {expected.tolist()}.")
+        return Feedback.correct_answer(exercise, _("p q = {product}.").format(product=expected.tolist()))
     close = near_miss(answer, expected, TOL, "wxyz")
     if close:
         return Feedback.wrong(exercise, close, mistake="rounded")
     if np.allclose(answer, qb.multiply(Q, P), atol=TOL):
-        return Feedback.wrong(exercise, "This is q p, not p q.", mistake="wrong-order")
+        return Feedback.wrong(exercise, _("This is q p, not p q."), mistake="wrong-order")
     if np.allclose(np.roll(answer, 1), expected, atol=TOL):
-        return Feedback.wrong(exercise, "The right numbers, in the wrong order.", mistake="scalar-last")
+        return Feedback.wrong(exercise, _("The right numbers, in the wrong order."), mistake="scalar-last")
     if np.allclose(answer, -expected, atol=TOL):
-        return Feedback.wrong(exercise, "This is -p q: every sign is flipped.", mistake="sign")
+        return Feedback.wrong(exercise, _("This is -p q: every sign is flipped."), mistake="sign")
     if np.allclose(answer, _without_cross(P, Q), atol=TOL):
         return Feedback.wrong(
             exercise,
-            "The cross product term is missing.",
-            "The vector part is s1 v2 + s2 v1 + v1 × v2: the products ij = k, jk = i, ki = j "
-            "(and ji = -k, ...) contribute v1 × v2.",
+            _("The cross product term is missing."),
+            _("The vector part is s1 v2 + s2 v1 + v1 × v2: the products ij = k, jk = i, ki = j (and ji "
+              "= -k, ...) contribute v1 × v2."),
         )
     if np.allclose(answer, P * Q, atol=TOL):
         return Feedback.wrong(
             exercise,
-            "This is the componentwise product, not the quaternion product.",
-            "Expand (1 + 2i + 3j + 4k)(2 - i + k) term by term with i² = j² = k² = ijk = -1.",
+            _("This is the componentwise product, not the quaternion product."),
+            _("Expand (1 + 2i + 3j + 4k)(2 - i + k) term by term with i² = j² = k² = ijk = -1."),
         )
     return Feedback.wrong(
         exercise,
-        "This is not p q.",
-        "Use (s1, v1)(s2, v2) = (s1 s2 - v1·v2, s1 v2 + s2 v1 + v1 × v2) and check each component.",
+        _("This is not p q."),
+        _("Use (s1, v1)(s2, v2) = (s1 s2 - v1·v2, s1 v2 + s2 v1 + v1 × v2) and check each component."),
     )
 
 
@@ -125,11 +128,10 @@ def _symbols():
 def _as_symbolic_quaternion(answer, names):
     import sympy as sp
 
-    expr = as_sympy(answer, names, what="four sympy expressions (a Matrix or a list)")
+    expr = as_sympy(answer, names, what=_("four sympy expressions (a Matrix or a list)"))
     if not isinstance(expr, sp.MatrixBase) or expr.shape not in ((4, 1), (1, 4)):
-        shape = f"a {expr.shape[0]}×{expr.shape[1]} matrix" if isinstance(expr, sp.MatrixBase) else "one expression"
-        raise Malformed(f"Expected four components (w, x, y, z): a sympy Matrix or a list of four expressions; "
-                        f"got {shape}.")
+        shape = _("a {rows}×{cols} matrix").format(rows=expr.shape[0], cols=expr.shape[1]) if isinstance(expr, sp.MatrixBase) else _("one expression")
+        raise Malformed(_("Expected four components (w, x, y, z): a sympy Matrix or a list of four expressions; got {shape}.").format(shape=shape))
     return sp.Matrix(list(expr))
 
 
@@ -188,14 +190,14 @@ def check_inverse(answer):
     verdict = compare(np.concatenate([left, right]), np.concatenate([one, one]))
     if verdict == "same":
         if inv.atoms(sp.Float):
-            how = "numerically at 25 random q; your answer has decimal numbers"
+            how = _("numerically at 25 random q; your answer has decimal numbers")
         elif prove(_inverse_holds, inv):
-            how = "by sympy, identically"
+            how = _("by sympy, identically")
         else:
-            how = "numerically at 25 random q; sympy did not finish the proof in the time limit"
-        return Feedback.correct_answer(exercise, f"q q⁻¹ = q⁻¹ q = 1 holds (checked {how}).")
+            how = _("numerically at 25 random q; sympy did not finish the proof in the time limit")
+        return Feedback.correct_answer(exercise, _("q q⁻¹ = q⁻¹ q = 1 holds (checked {how}).").format(how=how))
     if verdict == "close":
-        return Feedback.wrong(exercise, "q times your answer is close to 1, but not exactly 1.", mistake="rounded")
+        return Feedback.wrong(exercise, _("q times your answer is close to 1, but not exactly 1."), mistake="rounded")
     n2 = np.sum(q**2, axis=0)
     conj = q * np.array([[1], [-1], [-1], [-1]])
 
@@ -203,18 +205,18 @@ def check_inverse(answer):
         return compare(values, expected) == "same"
 
     if equals(conj):
-        return Feedback.wrong(exercise, "This is q̄.", mistake="conjugate-only")
+        return Feedback.wrong(exercise, _("This is q̄."), mistake="conjugate-only")
     if equals(conj / np.sqrt(n2)):
-        return Feedback.wrong(exercise, "This is q̄ / ‖q‖.", mistake="norm-not-squared")
+        return Feedback.wrong(exercise, _("This is q̄ / ‖q‖."), mistake="norm-not-squared")
     if equals(q / n2):
         return Feedback.wrong(
-            exercise, "This is q / ‖q‖², without the conjugate.",
-            "The inverse is q̄ / ‖q‖²: q q̄ = ‖q‖² is real, so q (q̄ / ‖q‖²) = 1.",
+            exercise, _("This is q / ‖q‖², without the conjugate."),
+            _("The inverse is q̄ / ‖q‖²: q q̄ = ‖q‖² is real, so q (q̄ / ‖q‖²) = 1."),
         )
     return Feedback.wrong(
         exercise,
-        "q times your answer is not 1.",
-        "Compute q q̄ first: it is a real number. What must you divide q̄ by?",
+        _("q times your answer is not 1."),
+        _("Compute q q̄ first: it is a real number. What must you divide q̄ by?"),
     )
 
 
@@ -242,35 +244,34 @@ def check_multiply_function(answer):
     'wrong-order'
     """
     exercise = "ex-algebra-multiply-function"
-    function = as_function(answer, what="a function qmul(p, q)")
+    function = as_function(answer, what=_("a function qmul(p, q)"))
     rng = np.random.default_rng(_RNG_SEED)
     units = list(np.eye(4))
     pairs = [(a, b) for a in units for b in units] + [tuple(rng.normal(size=(2, 4))) for _ in range(20)]
     for (p, q), value in zip(pairs, call_many(function, pairs)):
-        context = f"For p = {p.round(4).tolist()}, q = {q.round(4).tolist()}"
-        got = as_returned(value, (4,), "a quaternion (w, x, y, z)", context)
+        context = _("For p = {p}, q = {q}").format(p=p.round(4).tolist(), q=q.round(4).tolist())
+        got = as_returned(value, (4,), _("a quaternion (w, x, y, z)"), context)
         expected = qb.multiply(p, q)
         if np.allclose(got, expected, atol=TOL):
             continue
         if np.allclose(got, qb.multiply(q, p), atol=TOL):
-            return Feedback.wrong(exercise, f"{context} your function returns q p.", mistake="wrong-order")
+            return Feedback.wrong(exercise, _("{context} your function returns q p.").format(context=context), mistake="wrong-order")
         if np.allclose(got, np.roll(qb.multiply(np.roll(p, 1), np.roll(q, 1)), -1), atol=TOL):
             return Feedback.wrong(
-                exercise, f"{context} your function treats the last component as the scalar.",
+                exercise, _("{context} your function treats the last component as the scalar.").format(context=context),
                 mistake="scalar-last",
             )
         if np.allclose(got, _without_cross(p, q), atol=TOL):
             return Feedback.wrong(
-                exercise, f"{context} the cross product v1 × v2 is missing from the vector part.",
-                "The vector part is s1 v2 + s2 v1 + v1 × v2.",
+                exercise, _("{context} the cross product v1 × v2 is missing from the vector part.").format(context=context),
+                _("The vector part is s1 v2 + s2 v1 + v1 × v2."),
             )
         return Feedback.wrong(
             exercise,
-            f"{context} your function returns {np.round(got, 4).tolist()}, but p q = "
-            f"{np.round(expected, 4).tolist()}.",
-            "Check it on the units first: i j = k, j k = i, k i = j, i² = -1.",
+            _("{context} your function returns {got}, but p q = {expected}.").format(context=context, got=np.round(got, 4).tolist(), expected=np.round(expected, 4).tolist()),
+            _("Check it on the units first: i j = k, j k = i, k i = j, i² = -1."),
         )
-    return Feedback.correct_answer(exercise, f"Your function agrees with the Hamilton product on {len(pairs)} pairs.")
+    return Feedback.correct_answer(exercise, _("Your function agrees with the Hamilton product on {count} pairs.").format(count=len(pairs)))
 
 
 #: The rows and columns of the table of ex-algebra-units-table, in this order.
@@ -287,11 +288,10 @@ def _unit_name(q):
 
 def _unit_of(item, row, col):
     if item[0] != "String":
-        raise Malformed(f"Row {row}, column {col}: expected one of {', '.join(UNITS)} as a string, such as '-k'; "
-                        f"got {in_words(item)}.")
+        raise Malformed(_("Row {row}, column {col}: expected one of {units} as a string, such as '-k'; got {got}.").format(row=row, col=col, units=', '.join(UNITS), got=in_words(item)))
     text = "".join(item[1].split()).lstrip("+")
     if text not in UNITS:
-        raise Malformed(f"Row {row}, column {col}: expected one of {', '.join(UNITS)}, got {item[1]!r}.")
+        raise Malformed(_("Row {row}, column {col}: expected one of {units}, got {got!r}.").format(row=row, col=col, units=', '.join(UNITS), got=item[1]))
     return text
 
 
@@ -312,8 +312,7 @@ def check_units_table(answer):
     tree = describe(answer)
     if tree[0] not in ("List", "Tuple") or len(tree) != 9 or any(r[0] not in ("List", "Tuple") or len(r) != 9
                                                                    for r in tree[1:]):
-        raise Malformed(f"Expected a table: 8 rows of 8 strings (rows and columns in the order {', '.join(UNITS)}); "
-                        f"got {in_words(tree)}.")
+        raise Malformed(_("Expected a table: 8 rows of 8 strings (rows and columns in the order {units}); got {got}.").format(units=', '.join(UNITS), got=in_words(tree)))
     wrong = []
     for r, (a, row) in enumerate(zip(UNITS, tree[1:]), 1):
         for c, (b, item) in enumerate(zip(UNITS, row[1:]), 1):
@@ -322,15 +321,14 @@ def check_units_table(answer):
             if got != expected:
                 wrong.append((a, b, got, expected))
     if not wrong:
-        return Feedback.correct_answer(exercise, "All 64 products are right: a group of order 8 (the quaternion "
-                                                 "group Q₈), not commutative, with -1 the only element of order 2.")
+        return Feedback.correct_answer(exercise, _("All 64 products are right: a group of order 8 (the quaternion group Q₈), not commutative, "
+          "with -1 the only element of order 2."))
     a, b, got, expected = wrong[0]
     reversed_order = _unit_name(qb.multiply(_UNIT_Q[b], _UNIT_Q[a]))
-    message = f"{len(wrong)} of the 64 entries are wrong; the first is row {a}, column {b}: {a}·{b} is not {got}."
+    message = _("{count} of the 64 entries are wrong; the first is row {a}, column {b}: {a}·{b} is not {got}.").format(count=len(wrong), a=a, b=b, got=got)
     if got == reversed_order:
-        return Feedback.wrong(exercise, message, "Row a, column b is a·b (a on the left).", mistake="wrong-order")
-    return Feedback.wrong(exercise, message, "Use i² = j² = k² = ijk = -1: ij = k, jk = i, ki = j, and the reversed "
-                                             "products have the opposite sign.")
+        return Feedback.wrong(exercise, message, _("Row a, column b is a·b (a on the left)."), mistake="wrong-order")
+    return Feedback.wrong(exercise, message, _("Use i² = j² = k² = ijk = -1: ij = k, jk = i, ki = j, and the reversed products have the opposite sign."))
 
 
 #: Every Fibonacci point of the unit sphere must be this near a value of a family of square roots of -1.
@@ -349,10 +347,9 @@ def _parse_box(tree):
     from ._plain import Plain
     from ._feedback import as_array
 
-    box = as_array(Plain(tree), (2, 2), what="a box ((u_min, u_max), (v_min, v_max))")
+    box = as_array(Plain(tree), (2, 2), what=_("a box ((u_min, u_max), (v_min, v_max))"))
     if not (box[0, 0] < box[0, 1] and box[1, 0] < box[1, 1]) or np.max(np.abs(box)) > 1e3:
-        raise Malformed(f"Expected a box ((u_min, u_max), (v_min, v_max)) with min < max and entries below 1000, "
-                        f"got {box.tolist()}.")
+        raise Malformed(_("Expected a box ((u_min, u_max), (v_min, v_max)) with min < max and entries below 1000, got {box}.").format(box=box.tolist()))
     return box
 
 
@@ -380,21 +377,21 @@ def check_square_roots(answer):
     if tree[0] == "Tuple" and len(tree) == 3:
         answer, box = answer[0], _parse_box(tree[2])
     if describe(answer)[0] == "Callable":
-        raise Malformed("Give the family as four sympy expressions in two symbols (a function is not accepted "
-                        "here), e.g. sp.Matrix([0, sp.cos(u), sp.sin(u), 0]) for one circle.")
+        raise Malformed(_("Give the family as four sympy expressions in two symbols (a function is not accepted here), "
+          "e.g. sp.Matrix([0, sp.cos(u), sp.sin(u), 0]) for one circle."))
     import sympy as sp
 
-    matrix = as_sympy(answer, what="four sympy expressions in two symbols u, v")
+    matrix = as_sympy(answer, what=_("four sympy expressions in two symbols u, v"))
     if not isinstance(matrix, sp.MatrixBase):
-        raise Malformed("Expected four components (w, x, y, z) as a list or a sympy Matrix, got one expression.")
+        raise Malformed(_("Expected four components (w, x, y, z) as a list or a sympy Matrix, got one expression."))
     if matrix.shape not in ((4, 1), (1, 4)):
-        raise Malformed(f"Expected four components (w, x, y, z), got shape {matrix.shape}.")
+        raise Malformed(_("Expected four components (w, x, y, z), got shape {shape}.").format(shape=matrix.shape))
     matrix = matrix.reshape(4, 1)
     names = sorted(str(sym) for sym in matrix.free_symbols)
     if len(names) > 2:
-        raise Malformed(f"Use at most two parameters; your answer contains {', '.join(names)}.")
+        raise Malformed(_("Use at most two parameters; your answer contains {names}.").format(names=', '.join(names)))
     if not names:
-        return Feedback.wrong(exercise, "This is a single quaternion: the exercise asks for all solutions.",
+        return Feedback.wrong(exercise, _("This is a single quaternion: the exercise asks for all solutions."),
                               mistake="only-one")
     grid = np.meshgrid(np.linspace(*box[0], 121), np.linspace(*box[1], 61), indexing="ij")
     values = {name: g.ravel() for name, g in zip(names, grid)}
@@ -403,25 +400,23 @@ def check_square_roots(answer):
     qs = numeric(matrix, values)[:, 0]
     qs = np.broadcast_to(qs, (4, max(q.size for q in qs))).T if qs.ndim == 1 else qs.T
     if not np.all(np.isfinite(qs)) or np.max(np.abs(qs.imag)) > 1e-9:
-        return Feedback.wrong(exercise, "Your family is undefined or not real at some parameters.",
-                              "Use sines and cosines of the parameters, which are defined everywhere.")
+        return Feedback.wrong(exercise, _("Your family is undefined or not real at some parameters."),
+                              _("Use sines and cosines of the parameters, which are defined everywhere."))
     qs = np.ascontiguousarray(qs.real)
     squares = qb.multiply(qs, qs)
     bad = np.max(np.abs(squares - [-1.0, 0, 0, 0]), axis=1)
     if np.max(bad) > 1e-8:
         k = int(np.argmax(bad))
         shown = np.array2string(qs[k], precision=4, separator=", ", suppress_small=True)
-        return Feedback.wrong(exercise, f"Your family contains q = {shown}, whose square is "
-                                        f"{np.array2string(squares[k], precision=4, separator=', ')}, not -1.",
-                              "Write q = (s, v): q² = (s² - ‖v‖², 2 s v). Which s and v make that (-1, 0)?")
+        return Feedback.wrong(exercise, _("Your family contains q = {shown}, whose square is {square}, not -1.").format(shown=shown, square=np.array2string(squares[k], precision=4, separator=', ')),
+                              _("Write q = (s, v): q² = (s² - ‖v‖², 2 s v). Which s and v make that (-1, 0)?"))
     near = np.min(np.linalg.norm(_sphere_points()[:, None, :] - qs[None, :, 1:], axis=2), axis=1)
     if np.max(near) > _COVER:
         missed = _sphere_points()[int(np.argmax(near))]
-        return Feedback.wrong(exercise, f"Every value is a solution, but the family misses some: for example "
-                                        f"q = (0, {missed[0]:.3f}, {missed[1]:.3f}, {missed[2]:.3f}).",
-                              "The solutions form a whole sphere: two parameters are needed.", mistake="incomplete")
-    return Feedback.correct_answer(exercise, "Every value squares to -1 and the family covers the whole sphere "
-                                             "{s = 0, x² + y² + z² = 1} of unit pure quaternions.")
+        return Feedback.wrong(exercise, _("Every value is a solution, but the family misses some: for example q = (0, {x:.3f}, {y:.3f}, {z:.3f}).").format(x=missed[0], y=missed[1], z=missed[2]),
+                              _("The solutions form a whole sphere: two parameters are needed."), mistake="incomplete")
+    return Feedback.correct_answer(exercise, _("Every value squares to -1 and the family covers the whole sphere {s = 0, x² + y² + z² = 1} of "
+      "unit pure quaternions."))
 
 
 def _quaternion_env():
@@ -450,7 +445,7 @@ def check_norm_proof(answer):
 
 COMMUTE = WrongClaim("ex-algebra-commute", (("p", "quaternion"), ("q", "quaternion")),
                      lambda p, q: (qb.multiply(p, q), qb.multiply(q, p)),
-                     "the vector parts of p and q are parallel (then p × q = 0), or one of them is real")
+                     N_("the vector parts of p and q are parallel (then p × q = 0), or one of them is real"))
 
 
 @checker("ex-algebra-commute")
@@ -500,13 +495,13 @@ def check_product_fresh(answer, seed=0):
     got = as_quaternion(answer)
     expected = qb.multiply(p, q)
     if np.allclose(got, expected, atol=TOL):
-        return Feedback.correct_answer(exercise, f"p q = {expected.astype(int).tolist()}.")
+        return Feedback.correct_answer(exercise, _("p q = {product}.").format(product=expected.astype(int).tolist()))
     if np.allclose(got, qb.multiply(q, p), atol=TOL):
-        return Feedback.wrong(exercise, "This is q p.", mistake="wrong-order")
+        return Feedback.wrong(exercise, _("This is q p."), mistake="wrong-order")
     if np.allclose(got, p * q, atol=TOL):
-        return Feedback.wrong(exercise, "This is the componentwise product.",
-                              "Use (s1, v1)(s2, v2) = (s1 s2 - v1·v2, s1 v2 + s2 v1 + v1 × v2).")
+        return Feedback.wrong(exercise, _("This is the componentwise product."),
+                              _("Use (s1, v1)(s2, v2) = (s1 s2 - v1·v2, s1 v2 + s2 v1 + v1 × v2)."))
     close = [name for name, a, b in zip("wxyz", got, expected) if abs(a - b) > TOL]
-    return Feedback.wrong(exercise, f"The components {', '.join(close)} are wrong.",
-                          "Recompute them from (s1 s2 - v1·v2, s1 v2 + s2 v1 + v1 × v2); the cross product's "
-                          "signs are the usual slip.", mistake=None)
+    return Feedback.wrong(exercise, _("The components {components} are wrong.").format(components=', '.join(close)),
+                          _("Recompute them from (s1 s2 - v1·v2, s1 v2 + s2 v1 + v1 × v2); the cross "
+                            "product's signs are the usual slip."), mistake=None)

@@ -31,6 +31,7 @@ import numpy as np
 
 import quatbook as qb
 
+from ..i18n import N_, translator
 from ._family import verify_family
 from ._family import function_family
 from ._feedback import Feedback, Malformed, StudentError, as_array, as_function, as_sympy, checker
@@ -40,6 +41,8 @@ from ._proof import Derivation, check_derivation, prepare
 from ._quaternion import diagnose_quaternion
 from ._refute import WrongClaim, check_counterexample
 from ._seeded import rng
+
+_ = translator("exercises")
 
 __all__ = ["check_both_quaternions", "check_matrix_of_q", "check_fiber", "check_minus_q", "check_kernel",
            "check_conjugate_rotation", "pair_numbers", "check_pair_fresh", "linking_numbers", "linking_number",
@@ -82,15 +85,15 @@ def check_both_quaternions(answer):
 
 def _both_verdict(exercise, answer, matrix):
     """The verdict on a pair [q, -q] as the two unit quaternions of the rotation matrix `matrix`."""
-    pair = as_array(answer, (2, 4), what="two quaternions [q1, q2]")
+    pair = as_array(answer, (2, 4), what=_("two quaternions [q1, q2]"))
     expected = qb.from_matrix(matrix)
     for q in pair:
         verdict = diagnose_quaternion(exercise, q, expected, [("inverse", qb.conjugate(expected))], HAND_TOL)
         if not verdict.correct:
             return verdict
     if np.allclose(pair[0], -pair[1], atol=HAND_TOL):
-        return Feedback.correct_answer(exercise, "q and -q: the two unit quaternions of this rotation.")
-    return Feedback.wrong(exercise, "You gave the same quaternion twice.", mistake="minus-q")
+        return Feedback.correct_answer(exercise, _("q and -q: the two unit quaternions of this rotation."))
+    return Feedback.wrong(exercise, _("You gave the same quaternion twice."), mistake="minus-q")
 
 
 def _symbols():
@@ -133,10 +136,10 @@ def check_matrix_of_q(answer):
     exercise = "ex-double-cover-matrix-of-q"
     s, x, y, z = _symbols()
     names = {"s": s, "x": x, "y": y, "z": z}
-    m = as_sympy(answer, names, what="a 3×3 sympy Matrix in s, x, y, z")
+    m = as_sympy(answer, names, what=_("a 3×3 sympy Matrix in s, x, y, z"))
     if not isinstance(m, sp.MatrixBase) or m.shape != (3, 3):
-        got = f"a {m.shape[0]}×{m.shape[1]} matrix" if isinstance(m, sp.MatrixBase) else "one expression"
-        raise Malformed(f"Expected a 3×3 sympy Matrix in s, x, y, z; got {got}.")
+        got = _("a {rows}×{cols} matrix").format(rows=m.shape[0], cols=m.shape[1]) if isinstance(m, sp.MatrixBase) else _("one expression")
+        raise Malformed(_("Expected a 3×3 sympy Matrix in s, x, y, z; got {got}.").format(got=got))
     q = _UNIT_POINTS
     values = np.broadcast_to(numeric(m, dict(zip("sxyz", q))), (3, 3, q.shape[1]))
     expected = np.moveaxis(qb.as_matrix(q.T), 0, -1)
@@ -145,24 +148,24 @@ def check_matrix_of_q(answer):
     if verdict == "same":
         even = compare(flipped, values) == "same"
         if m.atoms(sp.Float):
-            how = "numerically at 25 random unit q; your answer has decimal numbers"
+            how = _("numerically at 25 random unit q; your answer has decimal numbers")
         elif prove(_on_sphere, m):
-            how = "by sympy on ‖q‖ = 1"
+            how = _("by sympy on ‖q‖ = 1")
         else:
-            how = "numerically at 25 random unit q; sympy did not finish the proof in the time limit"
-        extra = " Every entry is unchanged by q ↦ -q, so q and -q give the same rotation." if even else ""
-        return Feedback.correct_answer(exercise, f"This is the matrix of v ↦ q v q̄ (checked {how})." + extra)
+            how = _("numerically at 25 random unit q; sympy did not finish the proof in the time limit")
+        extra = _(" Every entry is unchanged by q ↦ -q, so q and -q give the same rotation.") if even else ""
+        return Feedback.correct_answer(exercise, _("This is the matrix of v ↦ q v q̄ (checked {how}).").format(how=how) + extra)
     if verdict == "close":
-        return Feedback.wrong(exercise, "This is close to the matrix of v ↦ q v q̄, but not equal to it.",
+        return Feedback.wrong(exercise, _("This is close to the matrix of v ↦ q v q̄, but not equal to it."),
                               mistake="rounded")
     if compare(values, np.swapaxes(expected, 0, 1)) == "same":
-        return Feedback.wrong(exercise, "This is the transpose: the matrix of v ↦ q̄ v q.", mistake="inverse")
+        return Feedback.wrong(exercise, _("This is the transpose: the matrix of v ↦ q̄ v q."), mistake="inverse")
     if compare(values, -expected) == "same":
-        return Feedback.wrong(exercise, "Every entry has the wrong sign.", mistake="sign")
+        return Feedback.wrong(exercise, _("Every entry has the wrong sign."), mistake="sign")
     return Feedback.wrong(
         exercise,
-        "This is not the matrix of v ↦ q v q̄.",
-        "Column k is the image of the k-th unit vector: compute q i q̄, q j q̄ and q k q̄.",
+        _("This is not the matrix of v ↦ q v q̄."),
+        _("Column k is the image of the k-th unit vector: compute q i q̄, q j q̄ and q k q̄."),
     )
 
 
@@ -186,7 +189,7 @@ def _on_sphere(m):
     expected = sp.Matrix.hstack(*columns)
     relation = s**2 + x**2 + y**2 + z**2 - 1
     for entry in m - expected:
-        numerator, _ = sp.fraction(sp.together(sp.expand(entry)))
+        numerator, _denominator = sp.fraction(sp.together(sp.expand(entry)))
         if sp.reduced(sp.expand(numerator), [relation], s, x, y, z)[1] != 0:
             return False
     return True
@@ -217,7 +220,7 @@ def check_fiber(answer):
     'only-one'
     """
     exercise = "ex-double-cover-fiber"
-    function = as_function(answer, what="a function fiber(p, t)")
+    function = as_function(answer, what=_("a function fiber(p, t)"))
     i = np.array([0.0, 1.0, 0.0, 0.0])
     for p in FIBER_POINTS:
         u = qb.hopf_fiber(p, 0.0)
@@ -246,14 +249,14 @@ def check_fiber(answer):
             verdict = verify_family(exercise, function_family(function, (0.0, 2 * np.pi), prefix=(p,)), u, w,
                                     solves, diagnose, lambda m: [])
         except StudentError as error:
-            raise StudentError(f"For p = {p.round(4).tolist()}: {error}", error.mistake) from None
+            raise StudentError(_("For p = {p}: {error}").format(p=p.round(4).tolist(), error=error), error.mistake) from None
         if not verdict.correct:
-            return Feedback(exercise, verdict.status, f"For p = {p.round(4).tolist()}: {verdict.message}",
+            return Feedback(exercise, verdict.status, _("For p = {p}: {message}").format(p=p.round(4).tolist(), message=verdict.message),
                             verdict.hint, verdict.mistake)
     return Feedback.correct_answer(
         exercise,
-        f"For each of the {len(FIBER_POINTS)} test points p (the poles ±i included) your curve stays "
-        "in the fibre h⁻¹(p) and runs through all of it.",
+        _("For each of the {count} test points p (the poles ±i included) your curve stays in the fibre "
+          "h⁻¹(p) and runs through all of it.").format(count=len(FIBER_POINTS)),
     )
 
 
@@ -294,25 +297,24 @@ def check_kernel(answer):
     exercise = "ex-double-cover-kernel"
     tree = describe(answer)
     if tree[0] not in ("List", "Tuple", "Array", "Matrix") or tree[0] == "Array" and len(tree[1]) != 2:
-        raise Malformed(f"Expected a list of quaternions, such as [[1, 0, 0, 0], ...]; got {in_words(tree)}.")
+        raise Malformed(_("Expected a list of quaternions, such as [[1, 0, 0, 0], ...]; got {got}.").format(got=in_words(tree)))
     count = tree[1][0] if tree[0] in ("Array", "Matrix") else len(tree) - 1
     if not 1 <= count <= 16:
-        raise Malformed(f"Expected a list of 1 to 16 quaternions, got {count} items.")
-    qs = as_array(Plain(tree), (count, 4), what=f"a list of {count} quaternions (w, x, y, z)")
+        raise Malformed(_("Expected a list of 1 to 16 quaternions, got {count} items.").format(count=count))
+    qs = as_array(Plain(tree), (count, 4), what=_("a list of {count} quaternions (w, x, y, z)").format(count=count))
     for q in qs:
         norm = np.linalg.norm(q)
         if abs(norm - 1) > HAND_TOL:
-            return Feedback.wrong(exercise, f"{q.tolist()} is not a unit quaternion.", mistake="non-unit")
+            return Feedback.wrong(exercise, _("{q} is not a unit quaternion.").format(q=q.tolist()), mistake="non-unit")
         if not np.allclose(qb.as_matrix(q / norm), np.eye(3), atol=HAND_TOL):
-            return Feedback.wrong(exercise, f"{q.tolist()} does not give the identity rotation.",
-                                  "R(q) = I means q r q̄ = r for every vector r: q commutes with i, j and k.")
+            return Feedback.wrong(exercise, _("{q} does not give the identity rotation.").format(q=q.tolist()),
+                                  _("R(q) = I means q r q̄ = r for every vector r: q commutes with i, j and k."))
     signs = {int(np.sign(q[0])) for q in qs}
     if len(qs) != len({tuple(np.round(q, 3)) for q in qs}):
-        return Feedback.wrong(exercise, "Your list repeats a quaternion.", "List each solution once.")
+        return Feedback.wrong(exercise, _("Your list repeats a quaternion."), _("List each solution once."))
     if signs != {1, -1}:
-        return Feedback.wrong(exercise, "Your list misses a solution.", mistake="minus-q")
-    return Feedback.correct_answer(exercise, "1 and -1: the kernel of q ↦ R(q) is {±1}, so every rotation has "
-                                             "exactly two quaternions.")
+        return Feedback.wrong(exercise, _("Your list misses a solution."), mistake="minus-q")
+    return Feedback.correct_answer(exercise, _("1 and -1: the kernel of q ↦ R(q) is {±1}, so every rotation has exactly two quaternions."))
 
 
 def _conjugate_sides(q):
@@ -320,7 +322,7 @@ def _conjugate_sides(q):
 
 
 CONJUGATE_ROTATION = WrongClaim("ex-double-cover-conjugate", (("q", "unit quaternion"),), _conjugate_sides,
-                                "q = ±1 or q is a half turn (scalar part 0): then q̄ = ±q")
+                                N_("q = ±1 or q is a half turn (scalar part 0): then q̄ = ±q"))
 
 
 @checker("ex-double-cover-conjugate")
@@ -428,22 +430,23 @@ def check_linking(answer, seed=0):
         raise RuntimeError(f"the linking integral {value} is not close to an integer")
     tree = describe(answer)
     if tree[0] != "Integer":
-        number = float(as_array(Plain(tree), (), what="an integer"))
+        number = float(as_array(Plain(tree), (), what=_("an integer")))
         if number != round(number):
-            raise Malformed(f"Expected an integer (a linking number), got {number:g}.")
+            raise Malformed(_("Expected an integer (a linking number), got {number:g}.").format(number=number))
         got = int(round(number))
     else:
         got = int(tree[1])
     if got == expected:
-        return Feedback.correct_answer(exercise, f"The linking number is {expected} (Gauss's integral gives "
-                                                 f"{value:.4f}): any two Hopf fibres are linked once.")
+        return Feedback.correct_answer(exercise, _("The linking number is {expected} (Gauss's integral gives {value:.4f}): any two Hopf fibres "
+          "are linked once.").format(expected=expected, value=value))
     if got == -expected:
-        return Feedback.wrong(exercise, "The size is right, the sign is not.",
-                              "Orient both fibres by increasing t in qb.hopf_fiber(p, t) and use Gauss's formula "
-                              "(1/4π) ∮∮ (r1 - r2)·(dr1 × dr2)/|r1 - r2|³ with that orientation.")
+        return Feedback.wrong(exercise, _("The size is right, the sign is not."),
+                              _("Orient both fibres by increasing t in qb.hopf_fiber(p, t) and use "
+                                "Gauss's formula (1/4π) ∮∮ (r1 - r2)·(dr1 × dr2)/|r1 - r2|³ with that "
+                                "orientation."))
     if got == 0:
-        return Feedback.wrong(exercise, "The fibres are linked: their linking number is not 0.",
-                              "Project both fibres with qb.stereographic and draw them: each passes once through "
-                              "the disc bounded by the other.")
-    return Feedback.wrong(exercise, f"The linking number is not {got}.",
-                          "Each fibre passes through the disc bounded by the other exactly once.")
+        return Feedback.wrong(exercise, _("The fibres are linked: their linking number is not 0."),
+                              _("Project both fibres with qb.stereographic and draw them: each passes "
+                                "once through the disc bounded by the other."))
+    return Feedback.wrong(exercise, _("The linking number is not {got}.").format(got=got),
+                          _("Each fibre passes through the disc bounded by the other exactly once."))

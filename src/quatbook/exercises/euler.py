@@ -33,6 +33,7 @@ import numpy as np
 
 import quatbook as qb
 
+from ..i18n import N_, translator
 from ._feedback import (
     Feedback,
     Malformed,
@@ -51,6 +52,8 @@ from ._feedback import (
 from ._proof import Derivation, check_derivation, prepare
 from ._refute import WrongClaim, check_counterexample
 from ._seeded import rng
+
+_ = translator("exercises")
 
 __all__ = ["check_matrix", "check_gimbal_lock", "check_angles_from_matrix", "lecture_matrix", "matrix_numbers",
            "check_matrix_fresh", "angles_numbers", "check_angles_of_quaternion", "check_locked_entry",
@@ -99,21 +102,21 @@ def check_matrix(answer):
     'wrong-order'
     """
     exercise = "ex-euler-matrix"
-    m = as_array(answer, (3, 3), what="a 3×3 matrix")
+    m = as_array(answer, (3, 3), what=_("a 3×3 matrix"))
     a, b, g = MATRIX_ANGLES
     expected = lecture_matrix(a, b, g)
     if np.allclose(m, expected, atol=HAND_TOL):
-        return Feedback.correct_answer(exercise, "This is E(π/2, π/2, 0).")
-    close = near_miss(m, expected, HAND_TOL, [f"entry ({i}, {j})" for i in (1, 2, 3) for j in (1, 2, 3)])
+        return Feedback.correct_answer(exercise, _("This is E(π/2, π/2, 0)."))
+    close = near_miss(m, expected, HAND_TOL, [_("entry ({i}, {j})").format(i=i, j=j) for i in (1, 2, 3) for j in (1, 2, 3)])
     if close:
         return Feedback.wrong(exercise, close, mistake="rounded")
     first, second, third = lecture_matrix(a, 0, 0), lecture_matrix(0, b, 0), lecture_matrix(0, 0, g)
     variants = [
-        ("transpose", expected.T, "This is the transpose (the inverse) of E."),
-        ("wrong-order", third @ second @ first, "You multiplied the three factors in the reverse order."),
-        ("degrees", lecture_matrix(*np.degrees(MATRIX_ANGLES)), "The angles went in as 90, not π/2."),
+        ("transpose", expected.T, _("This is the transpose (the inverse) of E.")),
+        ("wrong-order", third @ second @ first, _("You multiplied the three factors in the reverse order.")),
+        ("degrees", lecture_matrix(*np.degrees(MATRIX_ANGLES)), _("The angles went in as 90, not π/2.")),
         ("sign", first.T @ second.T @ third.T,
-         "These are the usual active rotations Rz(α) Ry(β) Rx(γ); the lecture's factors are their transposes."),
+         _("These are the usual active rotations Rz(α) Ry(β) Rx(γ); the lecture's factors are their transposes.")),
     ]
     for code, variant, message in variants:
         if np.allclose(m, variant, atol=HAND_TOL):
@@ -121,13 +124,13 @@ def check_matrix(answer):
     if not np.allclose(m @ m.T, np.eye(3), atol=10 * HAND_TOL):
         return Feedback.wrong(
             exercise,
-            "Your matrix is not orthogonal (M Mᵀ ≠ I), so it is no rotation at all.",
-            "Multiply the three factors of E one pair at a time; each has entries 0 and ±1 here.",
+            _("Your matrix is not orthogonal (M Mᵀ ≠ I), so it is no rotation at all."),
+            _("Multiply the three factors of E one pair at a time; each has entries 0 and ±1 here."),
         )
     return Feedback.wrong(
         exercise,
-        "This is a rotation matrix, but not E(π/2, π/2, 0).",
-        "Write out the three factors at α = β = π/2, γ = 0, then multiply left to right.",
+        _("This is a rotation matrix, but not E(π/2, π/2, 0)."),
+        _("Write out the three factors at α = β = π/2, γ = 0, then multiply left to right."),
     )
 
 
@@ -187,9 +190,9 @@ def check_gimbal_lock(answer):
 
     exercise = "ex-euler-gimbal-lock"
     alpha, gamma = _symbols()
-    expr = as_sympy(answer, {"alpha": alpha, "gamma": gamma}, what="a sympy expression in alpha and gamma")
+    expr = as_sympy(answer, {"alpha": alpha, "gamma": gamma}, what=_("a sympy expression in alpha and gamma"))
     if isinstance(expr, sp.MatrixBase):
-        raise Malformed("Expected one expression φ in alpha and gamma, got a matrix.")
+        raise Malformed(_("Expected one expression φ in alpha and gamma, got a matrix."))
     a, g = _GIMBAL_POINTS
     target = np.array([lecture_matrix(x, np.pi / 2, y) for x, y in zip(a, g)])
 
@@ -202,33 +205,33 @@ def check_gimbal_lock(answer):
     verdict = agreement(a, g)
     if verdict == "same":
         if expr.atoms(sp.Float):
-            how = "numerically at 25 random (α, γ): your φ has decimal numbers, which sympy cannot match exactly"
+            how = _("numerically at 25 random (α, γ): your φ has decimal numbers, which sympy cannot match exactly")
         elif prove(_gimbal_vanishes, expr):
-            how = "by sympy, identically"
+            how = _("by sympy, identically")
         else:
-            how = "numerically at 25 random (α, γ); sympy did not finish the proof in the time limit"
+            how = _("numerically at 25 random (α, γ); sympy did not finish the proof in the time limit")
         shown = sp.sstr(expr)
         shown = shown if len(shown) <= 80 else shown[:80] + "…"
         return Feedback.correct_answer(
             exercise,
-            f"E(α, π/2, γ) = E({shown}, π/2, 0) holds (checked {how}): at gimbal lock only this "
-            "combination of α and γ matters.",
+            _("E(α, π/2, γ) = E({shown}, π/2, 0) holds (checked {how}): at gimbal lock only this "
+              "combination of α and γ matters.").format(shown=shown, how=how),
         )
     if verdict == "close":
-        return Feedback.wrong(exercise, "With this φ the two matrices nearly agree, but not exactly.",
+        return Feedback.wrong(exercise, _("With this φ the two matrices nearly agree, but not exactly."),
                               mistake="rounded")
     if "same" in (agreement(a, g, -1), agreement(a, -g), agreement(-a, g)):
-        return Feedback.wrong(exercise, "A sign is off: compare the entries with those of E(φ, π/2, 0).",
+        return Feedback.wrong(exercise, _("A sign is off: compare the entries with those of E(φ, π/2, 0)."),
                               mistake="sign")
     if not expr.free_symbols:
         return Feedback.wrong(
-            exercise, "φ must depend on α and γ: a constant cannot be right for every α and γ.",
-            "Set β = π/2 in the lecture's E(α, β, γ) and use the addition formulas for sin and cos.",
+            exercise, _("φ must depend on α and γ: a constant cannot be right for every α and γ."),
+            _("Set β = π/2 in the lecture's E(α, β, γ) and use the addition formulas for sin and cos."),
         )
     return Feedback.wrong(
         exercise,
-        "With this φ the two matrices differ.",
-        "Set β = π/2 in E(α, β, γ), simplify each entry with the addition formulas, and read φ off.",
+        _("With this φ the two matrices differ."),
+        _("Set β = π/2 in E(α, β, γ), simplify each entry with the addition formulas, and read φ off."),
     )
 
 
@@ -272,13 +275,13 @@ def check_angles_from_matrix(answer):
     'degrees'
     """
     exercise = "ex-euler-angles-from-matrix"
-    function = as_function(answer, what="a function angles(M) returning (α, β, γ)")
+    function = as_function(answer, what=_("a function angles(M) returning (α, β, γ)"))
     regular, locked = _test_matrices()
 
     def failures(matrices):
         for m, value in zip(matrices, call_many(function, [(m,) for m in matrices])):
-            context = f"For M = {np.array2string(m, precision=3, suppress_small=True, separator=', ')}"
-            angles = as_returned(value, (3,), "three angles (α, β, γ)", context)
+            context = _("For M = {matrix}").format(matrix=np.array2string(m, precision=3, suppress_small=True, separator=', '))
+            angles = as_returned(value, (3,), _("three angles (α, β, γ)"), context)
             if not np.all(np.abs(angles) < 1e6):
                 return m, angles, np.full((3, 3), np.nan)
             got = lecture_matrix(*angles)
@@ -291,25 +294,24 @@ def check_angles_from_matrix(answer):
         m, angles, got = failed
         shown = np.array2string(angles, precision=4, separator=", ")
         if np.allclose(lecture_matrix(*np.radians(angles)), m, atol=PROGRAM_TOL):
-            return Feedback.wrong(exercise, f"Your angles {shown} are in degrees.", mistake="degrees")
+            return Feedback.wrong(exercise, _("Your angles {shown} are in degrees.").format(shown=shown), mistake="degrees")
         if np.allclose(got, m.T, atol=PROGRAM_TOL):
-            return Feedback.wrong(exercise, f"Your angles {shown} give the transpose of M.", mistake="transpose")
+            return Feedback.wrong(exercise, _("Your angles {shown} give the transpose of M.").format(shown=shown), mistake="transpose")
         return Feedback.wrong(
             exercise,
-            f"For one of the test matrices your angles {shown} give a different matrix.",
-            "Read β from the entry M[2, 0] = sin β, then α and γ from the entries of the first "
-            "column and of the last row (use np.arctan2, not np.arctan).",
+            _("For one of the test matrices your angles {shown} give a different matrix.").format(shown=shown),
+            _("Read β from the entry M[2, 0] = sin β, then α and γ from the entries of the first "
+              "column and of the last row (use np.arctan2, not np.arctan)."),
         )
     try:
         failed = failures(locked)
     except StudentError as error:  # the student's function fails only at gimbal lock
         return Feedback.wrong(exercise, str(error), mistake="gimbal-lock")
     if failed:
-        return Feedback.wrong(exercise, "Your function is right away from gimbal lock only.", mistake="gimbal-lock")
+        return Feedback.wrong(exercise, _("Your function is right away from gimbal lock only."), mistake="gimbal-lock")
     return Feedback.correct_answer(
         exercise,
-        f"Your angles give back M for all {len(regular) + len(locked)} test matrices, "
-        "gimbal lock included.",
+        _("Your angles give back M for all {count} test matrices, gimbal lock included.").format(count=len(regular) + len(locked)),
     )
 
 
@@ -350,21 +352,21 @@ def check_matrix_fresh(answer, seed=0):
     """
     exercise = "ex-euler-matrix-fresh"
     angles = matrix_numbers(seed)["angles"]
-    got = as_array(answer, (3, 3), what="a 3x3 matrix")
+    got = as_array(answer, (3, 3), what=_("a 3x3 matrix"))
     expected = lecture_matrix(*angles)
     if np.allclose(got, expected, atol=HAND_TOL):
-        return Feedback.correct_answer(exercise, "This is E(α, β, γ) for your angles.")
+        return Feedback.correct_answer(exercise, _("This is E(α, β, γ) for your angles."))
     a, b, c = _factors(*angles)
     if np.allclose(got, expected.T, atol=HAND_TOL):
-        return Feedback.wrong(exercise, "This is the transpose of E (the inverse rotation).", mistake="transpose")
+        return Feedback.wrong(exercise, _("This is the transpose of E (the inverse rotation)."), mistake="transpose")
     if np.allclose(got, c @ b @ a, atol=HAND_TOL):
-        return Feedback.wrong(exercise, "This is the product of the three factors in the reversed order.",
-                              "Multiply the factors in the printed order: the one of α first on the left.")
+        return Feedback.wrong(exercise, _("This is the product of the three factors in the reversed order."),
+                              _("Multiply the factors in the printed order: the one of α first on the left."))
     wrong = [(i + 1, j + 1) for i in range(3) for j in range(3) if abs(got[i, j] - expected[i, j]) > HAND_TOL]
     i, j = wrong[0]
-    return Feedback.wrong(exercise, f"{len(wrong)} of the 9 entries are wrong; the first is in row {i}, column {j}.",
-                          "Write each factor at its angle (cos and sin of a multiple of π/2 are 0 or ±1) and "
-                          "multiply them in the printed order.")
+    return Feedback.wrong(exercise, _("{count} of the 9 entries are wrong; the first is in row {i}, column {j}.").format(count=len(wrong), i=i, j=j),
+                          _("Write each factor at its angle (cos and sin of a multiple of π/2 are 0 or "
+                            "±1) and multiply them in the printed order."))
 
 
 def angles_numbers(seed=0):
@@ -400,23 +402,23 @@ def check_angles_of_quaternion(answer, seed=0):
     """
     exercise = "ex-euler-quaternion-to-angles"
     target = qb.as_matrix(angles_numbers(seed)["q"])
-    got = as_array(answer, (3,), what="three angles (α, β, γ) in radians")
+    got = as_array(answer, (3,), what=_("three angles (α, β, γ) in radians"))
     if np.max(np.abs(got)) > 1e4:
-        return Feedback.wrong(exercise, "These angles are far too large to name a rotation precisely.",
-                              "Give angles in radians, between -π and π.", mistake="degrees")
+        return Feedback.wrong(exercise, _("These angles are far too large to name a rotation precisely."),
+                              _("Give angles in radians, between -π and π."), mistake="degrees")
     if np.allclose(lecture_matrix(*got), target, atol=HAND_TOL):
-        return Feedback.correct_answer(exercise, "E(α, β, γ) of your angles is the rotation of q.")
+        return Feedback.correct_answer(exercise, _("E(α, β, γ) of your angles is the rotation of q."))
     if np.allclose(lecture_matrix(*np.radians(got)), target, atol=HAND_TOL):
-        return Feedback.wrong(exercise, "These look like degrees.", mistake="degrees")
+        return Feedback.wrong(exercise, _("These look like degrees."), mistake="degrees")
     if np.allclose(lecture_matrix(*got[::-1]), target, atol=HAND_TOL):
-        return Feedback.wrong(exercise, "These are the right angles in the wrong order.",
-                              "α belongs to the first factor of E (read it off E_21/E_11), γ to the last "
-                              "(E_32/E_33).")
+        return Feedback.wrong(exercise, _("These are the right angles in the wrong order."),
+                              _("α belongs to the first factor of E (read it off E_21/E_11), γ to the "
+                                "last (E_32/E_33)."))
     if np.allclose(lecture_matrix(*got).T, target, atol=HAND_TOL):
-        return Feedback.wrong(exercise, "These are the angles of the inverse rotation.", mistake="inverse")
-    return Feedback.wrong(exercise, "E(α, β, γ) of these angles is not the rotation of q.",
-                          "Compute the matrix of q first; then sin β = E_31 (1-based), tan α = -E_21/E_11 and "
-                          "tan γ = -E_32/E_33 (use atan2).")
+        return Feedback.wrong(exercise, _("These are the angles of the inverse rotation."), mistake="inverse")
+    return Feedback.wrong(exercise, _("E(α, β, γ) of these angles is not the rotation of q."),
+                          _("Compute the matrix of q first; then sin β = E_31 (1-based), tan α = "
+                            "-E_21/E_11 and tan γ = -E_32/E_33 (use atan2)."))
 
 
 def _angle_env():
@@ -455,9 +457,9 @@ def _not_unique_sides(a, b):
 
 NOT_UNIQUE = WrongClaim(
     "ex-euler-not-unique", (("angles1", "angles"), ("angles2", "angles")), _not_unique_sides,
-    "the two triples are the same modulo 2π",
+    N_("the two triples are the same modulo 2π"),
     check=lambda a, b: None if np.allclose(lecture_matrix(*a), lecture_matrix(*b), atol=1e-9) else
-    "E(angles1) and E(angles2) are different rotations; the claim is about two triples with the same matrix.")
+    _("E(angles1) and E(angles2) are different rotations; the claim is about two triples with the same matrix."))
 
 
 @checker("ex-euler-not-unique")
@@ -481,8 +483,8 @@ def _axes_sides(a, b):
 
 AXES_COMMUTE = WrongClaim(
     "ex-euler-axes-commute", (("a", "number"), ("b", "number")), _axes_sides,
-    "one of the angles is a multiple of 2π, or both are odd multiples of π (two half turns about perpendicular "
-    "axes commute)")
+    N_("one of the angles is a multiple of 2π, or both are odd multiples of π (two half turns about "
+      "perpendicular axes commute)"))
 
 
 @checker("ex-euler-axes-commute")

@@ -32,6 +32,7 @@ import numpy as np
 
 import quatbook as qb
 
+from ..i18n import N_, translator
 from ._feedback import Feedback, Malformed, StudentError, as_function, as_quaternion, as_returned, as_sympy
 from ._feedback import call_many, checker, compare, numeric, prove
 from ._plain import Plain, describe, in_words
@@ -39,6 +40,8 @@ from ._proof import Derivation, check_derivation, prepare
 from ._quaternion import close_up_to_sign, diagnose_quaternion
 from ._refute import WrongClaim, check_counterexample
 from ._seeded import rng
+
+_ = translator("exercises")
 
 __all__ = ["check_midpoint", "check_midpoint_rotation", "check_coefficients", "check_slerp_function",
            "check_half_weight", "check_long_way", "check_nlerp_speed", "check_piecewise_kink", "omega_numbers",
@@ -78,7 +81,7 @@ def check_midpoint(answer):
     expected = qb.slerp(Q0, Q1, 0.5)
     for lerped in (qb.lerp(Q0, Q1, 0.5), qb.lerp(Q0, -Q1, 0.5)):
         if close_up_to_sign(q, lerped, HAND_TOL):
-            return Feedback.wrong(exercise, "This is the LERP midpoint (q0 + q1)/2, not normalized.", mistake="lerp")
+            return Feedback.wrong(exercise, _("This is the LERP midpoint (q0 + q1)/2, not normalized."), mistake="lerp")
     return diagnose_quaternion(
         exercise, q, expected, [("long-arc", qb.slerp(Q0, Q1, 0.5, shortest=False))], HAND_TOL
     )
@@ -129,14 +132,14 @@ def check_coefficients(answer):
     exercise = "ex-interpolation-coefficients"
     tree = describe(answer)
     if tree[0] not in ("Tuple", "List") or len(tree) != 3:
-        raise Malformed(f"Expected a pair (a, b) of sympy expressions in t and theta; got {in_words(tree)}.")
+        raise Malformed(_("Expected a pair (a, b) of sympy expressions in t and theta; got {got}.").format(got=in_words(tree)))
     t, theta = sp.symbols("t theta", real=True)
     names = {"t": t, "theta": theta}
     pair = []
     for part in tree[1:]:
-        expr = as_sympy(Plain(part), names, what="a sympy expression in t and theta")
+        expr = as_sympy(Plain(part), names, what=_("a sympy expression in t and theta"))
         if isinstance(expr, sp.MatrixBase):
-            raise Malformed("Expected two expressions a and b, not matrices.")
+            raise Malformed(_("Expected two expressions a and b, not matrices."))
         pair.append(expr)
     a, b = pair
     ts, thetas = _POINTS
@@ -150,27 +153,27 @@ def check_coefficients(answer):
     verdict = agreement(*values)
     if verdict == "same":
         if a.atoms(sp.Float) or b.atoms(sp.Float):
-            how = "numerically at 25 random (t, θ); your answer has decimal numbers"
+            how = _("numerically at 25 random (t, θ); your answer has decimal numbers")
         elif prove(_conditions_hold, a, b):
             how = "symbolically"
         else:
-            how = "numerically at 25 random (t, θ); sympy did not finish the proof in the time limit"
+            how = _("numerically at 25 random (t, θ); sympy did not finish the proof in the time limit")
         return Feedback.correct_answer(
             exercise,
-            f"q_t = a q0 + b q1 is the unit vector at angle tθ from q0, for all t and θ (checked {how}): "
-            "SLERP runs along the arc at constant speed.",
+            _("q_t = a q0 + b q1 is the unit vector at angle tθ from q0, for all t and θ (checked "
+              "{how}): SLERP runs along the arc at constant speed.").format(how=how),
         )
     if verdict == "close":
-        return Feedback.wrong(exercise, "These coefficients are close to SLERP's, but not equal to them.",
+        return Feedback.wrong(exercise, _("These coefficients are close to SLERP's, but not equal to them."),
                               mistake="rounded")
     if compare(values[0], 1 - ts) == "same" and compare(values[1], ts) == "same":
-        return Feedback.wrong(exercise, "These are LERP's coefficients.", mistake="lerp")
+        return Feedback.wrong(exercise, _("These are LERP's coefficients."), mistake="lerp")
     if agreement(values[1], values[0]) == "same":
-        return Feedback.wrong(exercise, "The coefficients of q0 and q1 are swapped.", mistake="swapped")
+        return Feedback.wrong(exercise, _("The coefficients of q0 and q1 are swapped."), mistake="swapped")
     return Feedback.wrong(
         exercise,
-        "With these coefficients q_t is not at angle tθ from q0 on the unit circle.",
-        "Write q_t = (cos tθ, sin tθ) in the basis q0 = (1, 0), q1 = (cos θ, sin θ) and solve for a and b.",
+        _("With these coefficients q_t is not at angle tθ from q0 on the unit circle."),
+        _("Write q_t = (cos tθ, sin tθ) in the basis q0 = (1, 0), q1 = (cos θ, sin θ) and solve for a and b."),
     )
 
 
@@ -228,14 +231,14 @@ def check_slerp_function(answer):
     'nlerp'
     """
     exercise = "ex-interpolation-slerp-function"
-    function = as_function(answer, what="a function slerp(p, q, t)")
+    function = as_function(answer, what=_("a function slerp(p, q, t)"))
     pairs, close = _test_pairs()
 
     def values(p, q):
         results = call_many(function, [(p, q, float(t)) for t in TIMES])
         return np.array([
-            as_returned(value, (4,), "a quaternion (w, x, y, z)",
-                        f"For p = {p.round(4).tolist()}, q = {q.round(4).tolist()}, t = {t:.1f}")
+            as_returned(value, (4,), _("a quaternion (w, x, y, z)"),
+                        _("For p = {p}, q = {q}, t = {t:.1f}").format(p=p.round(4).tolist(), q=q.round(4).tolist(), t=t))
             for t, value in zip(TIMES, results)
         ])
 
@@ -244,26 +247,26 @@ def check_slerp_function(answer):
         expected = qb.slerp(p, q, TIMES)
         if np.allclose(got, expected, atol=PROGRAM_TOL):
             continue
-        shown = f"p = {p.round(4).tolist()}, q = {q.round(4).tolist()}"
+        shown = _("p = {p}, q = {q}").format(p=p.round(4).tolist(), q=q.round(4).tolist())
         code = _classify(p, q, got)
         if code:
-            return Feedback.wrong(exercise, f"For {shown} your function follows another curve.", mistake=code)
+            return Feedback.wrong(exercise, _("For {shown} your function follows another curve.").format(shown=shown), mistake=code)
         norms = np.linalg.norm(got, axis=1)
         if not np.allclose(norms, 1, atol=1e-6):
-            return Feedback.wrong(exercise, f"For {shown} the norms of your values range over "
-                                            f"[{norms.min():.4g}, {norms.max():.4g}].", mistake="non-unit")
+            return Feedback.wrong(exercise, _("For {shown} the norms of your values range over [{min:.4g}, {max:.4g}].").format(shown=shown, min=norms.min(), max=norms.max()), mistake="non-unit")
         if not np.allclose(got[0], p, atol=1e-6):
-            return Feedback.wrong(exercise, f"For {shown} your value at t = 0 is not p.",
-                                  "At t = 0 the interpolation must start at p.")
+            return Feedback.wrong(exercise, _("For {shown} your value at t = 0 is not p.").format(shown=shown),
+                                  _("At t = 0 the interpolation must start at p."))
         end = q if p @ q >= 0 else -q
         if not np.allclose(got[-1], end, atol=1e-6):
-            return Feedback.wrong(exercise, f"For {shown} your value at t = 1 is not q (or -q on the short arc).",
-                                  "At t = 1 the interpolation must arrive at q (or at -q, if you flipped it).")
+            return Feedback.wrong(exercise, _("For {shown} your value at t = 1 is not q (or -q on the short arc).").format(shown=shown),
+                                  _("At t = 1 the interpolation must arrive at q (or at -q, if you flipped it)."))
         return Feedback.wrong(
             exercise,
-            f"For {shown} your values have unit norm and the right ends, but the angle from p does "
-            "not grow as t θ.",
-            "Use the lecture's formula (3): sin((1 - t)θ)/sin θ · p + sin(tθ)/sin θ · q, with θ = arccos(p · q).",
+            _("For {shown} your values have unit norm and the right ends, but the angle from p does "
+              "not grow as t θ.").format(shown=shown),
+            _("Use the lecture's formula (3): sin((1 - t)θ)/sin θ · p + sin(tθ)/sin θ · q, with θ = "
+              "arccos(p · q)."),
         )
     for p, q in close:
         try:
@@ -271,11 +274,11 @@ def check_slerp_function(answer):
         except StudentError as error:
             return Feedback.wrong(exercise, str(error), mistake="near-zero-angle")
         if not np.allclose(got, qb.slerp(p, q, TIMES), atol=1e-6):
-            return Feedback.wrong(exercise, "For p = q (or nearly) your values leave p.", mistake="near-zero-angle")
+            return Feedback.wrong(exercise, _("For p = q (or nearly) your values leave p."), mistake="near-zero-angle")
     return Feedback.correct_answer(
         exercise,
-        f"On {len(pairs)} pairs and {TIMES.size} times each your function has unit norm, the right "
-        "ends, uniform angle and takes the short arc; it also handles p = q.",
+        _("On {count} pairs and {size} times each your function has unit norm, the right ends, uniform "
+          "angle and takes the short arc; it also handles p = q.").format(count=len(pairs), size=TIMES.size),
     )
 
 
@@ -330,8 +333,7 @@ def _long_way_sides(q0, q1):
 
 LONG_WAY = WrongClaim(
     "ex-interpolation-long-way", (("q0", "unit quaternion"), ("q1", "unit quaternion")), _long_way_sides,
-    "q0 · q1 ≥ 0", check=lambda q0, q1: "q0 and q1 give the same rotation (q1 = ±q0), where sin θ = 0 or "
-    "there is nothing to interpolate." if _same_rotation(q0, q1) else None)
+    N_("q0 · q1 ≥ 0"), check=lambda q0, q1: _("q0 and q1 give the same rotation (q1 = ±q0), where sin θ = 0 or there is nothing to interpolate.") if _same_rotation(q0, q1) else None)
 
 
 @checker("ex-interpolation-long-way")
@@ -356,8 +358,8 @@ def _nlerp_sides(q0, q1, t):
 
 NLERP_SPEED = WrongClaim(
     "ex-interpolation-nlerp-speed", (("q0", "unit quaternion"), ("q1", "unit quaternion"), ("t", "parameter")),
-    _nlerp_sides, "t is 0, 1/2 or 1, or q1 = ±q0 (NLERP halves the arc exactly, by symmetry)",
-    check=lambda q0, q1, t: "q1 = -q0: NLERP is undefined there." if abs(q0 @ q1 + 1) < 1e-12 else None)
+    _nlerp_sides, N_("t is 0, 1/2 or 1, or q1 = ±q0 (NLERP halves the arc exactly, by symmetry)"),
+    check=lambda q0, q1, t: _("q1 = -q0: NLERP is undefined there.") if abs(q0 @ q1 + 1) < 1e-12 else None)
 
 
 @checker("ex-interpolation-nlerp-speed")
@@ -388,7 +390,7 @@ def _kink_sides(q0, q1, q2):
 PIECEWISE_KINK = WrongClaim(
     "ex-interpolation-piecewise-kink",
     (("q0", "unit quaternion"), ("q1", "unit quaternion"), ("q2", "unit quaternion")), _kink_sides,
-    "q̄0 q1 = ±q̄1 q2: the three keys are equally spaced on one great circle")
+    N_("q̄0 q1 = ±q̄1 q2: the three keys are equally spaced on one great circle"))
 
 
 @checker("ex-interpolation-piecewise-kink")
@@ -444,16 +446,16 @@ def check_omega(answer, seed=0):
     omega = 2 * qb.vector(qb.log(short))
     from ._feedback import as_vector
 
-    got = as_vector(answer, what="an angular velocity (x, y, z)", allow_pure_quaternion=False)
+    got = as_vector(answer, what=_("an angular velocity (x, y, z)"), allow_pure_quaternion=False)
     if np.allclose(got, omega, atol=HAND_TOL):
-        return Feedback.correct_answer(exercise, f"ω = {np.round(omega, 6).tolist()}: q(t) turns about ω/|ω| "
-                                                 f"at |ω| = {np.linalg.norm(omega):.6g} rad per unit of t.")
+        return Feedback.correct_answer(exercise, _("ω = {omega}: q(t) turns about ω/|ω| at |ω| = {norm:.6g} rad per unit of t.").format(omega=np.round(omega, 6).tolist(), norm=np.linalg.norm(omega)))
     if np.allclose(got, omega / 2, atol=HAND_TOL):
-        return Feedback.wrong(exercise, "This is half of ω.",
-                              "q̇ = (log q1) q and q̇ = ½ ω q give ω = 2 log q1: the factor ½ is on the side of ω.")
+        return Feedback.wrong(exercise, _("This is half of ω."),
+                              _("q̇ = (log q1) q and q̇ = ½ ω q give ω = 2 log q1: the factor ½ is on "
+                                "the side of ω."))
     if q1[0] < 0 and np.allclose(got, 2 * qb.vector(qb.log(q1)), atol=HAND_TOL):
-        return Feedback.wrong(exercise, "This is the angular velocity of the long way round.", mistake="long-arc")
+        return Feedback.wrong(exercise, _("This is the angular velocity of the long way round."), mistake="long-arc")
     if np.allclose(got, -omega, atol=HAND_TOL):
-        return Feedback.wrong(exercise, "This turns the other way.", mistake="inverse")
-    return Feedback.wrong(exercise, "This is not the angular velocity of q(t).",
-                          "q(t) = q1^t = exp(t log q1) (short arc), so q̇ = (log q1) q; compare with ½ ω q.")
+        return Feedback.wrong(exercise, _("This turns the other way."), mistake="inverse")
+    return Feedback.wrong(exercise, _("This is not the angular velocity of q(t)."),
+                          _("q(t) = q1^t = exp(t log q1) (short arc), so q̇ = (log q1) q; compare with ½ ω q."))

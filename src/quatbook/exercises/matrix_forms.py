@@ -32,12 +32,15 @@ import numpy as np
 
 import quatbook as qb
 
+from ..i18n import N_, translator
 from ._feedback import Feedback, Malformed, as_array, as_function, as_returned, as_sympy, call_many, checker
 from ._feedback import as_quaternion, compare, near_miss, numeric, prove
 from ._plain import describe, in_words
 from ._proof import Derivation, check_derivation, prepare
 from ._refute import WrongClaim, check_counterexample
 from ._seeded import rng
+
+_ = translator("exercises")
 
 __all__ = ["check_complex_matrix", "check_determinant", "check_left_matrix", "complex_matrix", "check_inverse_proof",
            "right_numbers", "check_right_matrix_fresh", "check_det_left_fresh", "check_left_order",
@@ -89,32 +92,32 @@ def check_complex_matrix(answer):
     """
     exercise = "ex-matrix-forms-complex-matrix"
     try:
-        m = as_array(answer, (2, 2), what="a complex 2×2 matrix", allow_complex=True)
+        m = as_array(answer, (2, 2), what=_("a complex 2×2 matrix"), allow_complex=True)
     except Malformed as error:
         if "(4, 4)" in str(error):
-            raise Malformed(f"{error} This exercise asks for the complex 2×2 form, not the real 4×4 one.") from None
+            raise Malformed(_("{error} This exercise asks for the complex 2×2 form, not the real 4×4 one.").format(error=error)) from None
         raise
     expected = complex_matrix(Q)
     g, h = expected[0]
     if np.allclose(m, expected, atol=TOL):
-        return Feedback.correct_answer(exercise, "This is the matrix [[g, h], [-h̄, ḡ]] of q.")
-    close = near_miss(m, expected, TOL, ["entry (1, 1)", "entry (1, 2)", "entry (2, 1)", "entry (2, 2)"])
+        return Feedback.correct_answer(exercise, _("This is the matrix [[g, h], [-h̄, ḡ]] of q."))
+    close = near_miss(m, expected, TOL, [_("entry (1, 1)"), _("entry (1, 2)"), _("entry (2, 1)"), _("entry (2, 2)")])
     if close:
         return Feedback.wrong(exercise, close, mistake="rounded")
     variants = [
-        ("transpose", expected.T, "This is the transpose of the matrix of q."),
-        ("inverse", expected.conj().T, "This is the matrix of q̄ (the conjugate transpose)."),
-        ("sign", expected.conj(), "Every i has the wrong sign: the unit i is [[i, 0], [0, -i]]."),
-        ("swapped", complex_matrix([1, 2, 4, 3]), "You took h = z + y i; the lecture has h = y + z i."),
-        ("swapped", np.array([[h, g], [-g.conjugate(), h.conjugate()]]), "g and h are swapped: g = s + x i, h = y + z i."),
+        ("transpose", expected.T, _("This is the transpose of the matrix of q.")),
+        ("inverse", expected.conj().T, _("This is the matrix of q̄ (the conjugate transpose).")),
+        ("sign", expected.conj(), _("Every i has the wrong sign: the unit i is [[i, 0], [0, -i]].")),
+        ("swapped", complex_matrix([1, 2, 4, 3]), _("You took h = z + y i; the lecture has h = y + z i.")),
+        ("swapped", np.array([[h, g], [-g.conjugate(), h.conjugate()]]), _("g and h are swapped: g = s + x i, h = y + z i.")),
     ]
     for code, variant, message in variants:
         if np.allclose(m, variant, atol=TOL):
             return Feedback.wrong(exercise, message, mistake=code)
     return Feedback.wrong(
         exercise,
-        "This is not the matrix of q.",
-        "Add up 1·I + 2·[[i, 0], [0, -i]] + 3·[[0, 1], [-1, 0]] + 4·[[0, i], [i, 0]].",
+        _("This is not the matrix of q."),
+        _("Add up 1·I + 2·[[i, 0], [0, -i]] + 3·[[0, 1], [-1, 0]] + 4·[[0, i], [i, 0]]."),
     )
 
 
@@ -158,34 +161,33 @@ def check_determinant(answer):
 
     exercise = "ex-matrix-forms-determinant"
     symbols = dict(zip("sxyz", sp.symbols("s x y z", real=True)))
-    expr = as_sympy(answer, symbols, what="a sympy expression in s, x, y, z")
+    expr = as_sympy(answer, symbols, what=_("a sympy expression in s, x, y, z"))
     if isinstance(expr, sp.MatrixBase):
-        raise Malformed("Expected the determinant, one expression in s, x, y, z, not a matrix.")
+        raise Malformed(_("Expected the determinant, one expression in s, x, y, z, not a matrix."))
     values = np.broadcast_to(numeric(expr, dict(zip("sxyz", _POINTS))), _POINTS.shape[1:])
     det = np.array([np.linalg.det(complex_matrix(q)) for q in _POINTS.T])
     verdict = compare(values, det)
     if verdict == "same":
         if expr.atoms(sp.Float):
-            how = "numerically at 25 random q; your answer has decimal numbers"
+            how = _("numerically at 25 random q; your answer has decimal numbers")
         elif prove(_determinant_holds, expr):
             how = "by sympy"
         else:
-            how = "numerically at 25 random q; sympy did not finish the proof in the time limit"
+            how = _("numerically at 25 random q; sympy did not finish the proof in the time limit")
         return Feedback.correct_answer(
             exercise,
-            f"det = s² + x² + y² + z² = ‖q‖² (checked {how}). As det(AB) = det A det B, "
-            "‖pq‖² = ‖p‖² ‖q‖².",
+            _("det = s² + x² + y² + z² = ‖q‖² (checked {how}). As det(AB) = det A det B, ‖pq‖² = ‖p‖² ‖q‖².").format(how=how),
         )
     if verdict == "close":
-        return Feedback.wrong(exercise, "This is close to the determinant, but not equal to it.", mistake="rounded")
+        return Feedback.wrong(exercise, _("This is close to the determinant, but not equal to it."), mistake="rounded")
     if compare(values, np.sqrt(det)) == "same":
-        return Feedback.wrong(exercise, "This is ‖q‖.", mistake="not-squared")
+        return Feedback.wrong(exercise, _("This is ‖q‖."), mistake="not-squared")
     if compare(values, -det) == "same":
-        return Feedback.wrong(exercise, "The sign is wrong: det [[a, b], [c, d]] = ad - bc.", mistake="sign")
+        return Feedback.wrong(exercise, _("The sign is wrong: det [[a, b], [c, d]] = ad - bc."), mistake="sign")
     return Feedback.wrong(
         exercise,
-        "This is not the determinant.",
-        "det [[g, h], [-h̄, ḡ]] = g ḡ + h h̄ = |g|² + |h|² with g = s + x i, h = y + z i.",
+        _("This is not the determinant."),
+        _("det [[g, h], [-h̄, ḡ]] = g ḡ + h h̄ = |g|² + |h|² with g = s + x i, h = y + z i."),
     )
 
 
@@ -218,11 +220,11 @@ def check_left_matrix(answer):
     'transpose'
     """
     exercise = "ex-matrix-forms-left-matrix"
-    function = as_function(answer, what="a function L(q) returning a 4×4 matrix")
+    function = as_function(answer, what=_("a function L(q) returning a 4×4 matrix"))
     rng = np.random.default_rng(_RNG_SEED)
     basis = np.eye(4)
     tests = list(basis) + list(rng.normal(size=(8, 4)))
-    got = [as_returned(value, (4, 4), "a 4×4 matrix", f"For q = {q.round(4).tolist()}")
+    got = [as_returned(value, (4, 4), _("a 4×4 matrix"), _("For q = {q}").format(q=q.round(4).tolist()))
            for q, value in zip(tests, call_many(function, [(q,) for q in tests]))]
     models = {
         "left": [np.column_stack([qb.multiply(q, e) for e in basis]) for q in tests],
@@ -237,24 +239,24 @@ def check_left_matrix(answer):
     if fits("printed"):
         return Feedback.wrong(
             exercise,
-            "This is the 4×4 matrix as printed in the lecture, which is not L(q).",
-            "The printed matrix has a misprint (see the errata); derive L(q) from its columns: "
-            "column k of L(q) is q times the k-th unit 1, i, j, k.",
+            _("This is the 4×4 matrix as printed in the lecture, which is not L(q)."),
+            _("The printed matrix has a misprint (see the errata); derive L(q) from its columns: "
+              "column k of L(q) is q times the k-th unit 1, i, j, k."),
         )
     if fits("right"):
         return Feedback.wrong(
-            exercise, "Your matrix multiplies on the other side: it gives p q, not q p.", mistake="wrong-order"
+            exercise, _("Your matrix multiplies on the other side: it gives p q, not q p."), mistake="wrong-order"
         )
     if fits("transpose"):
-        return Feedback.wrong(exercise, "Your matrix is the transpose of L(q).", mistake="transpose")
+        return Feedback.wrong(exercise, _("Your matrix is the transpose of L(q)."), mistake="transpose")
     for q, g, m in zip(tests, got, models["left"]):
         if not np.allclose(g, m, atol=TOL):
             return Feedback.wrong(
                 exercise,
-                f"For q = {q.round(4).tolist()} L(q) p differs from q p.",
-                "Column k of L(q) is the product q e_k with the units e_0 = 1, e_1 = i, e_2 = j, e_3 = k.",
+                _("For q = {q} L(q) p differs from q p.").format(q=q.round(4).tolist()),
+                _("Column k of L(q) is the product q e_k with the units e_0 = 1, e_1 = i, e_2 = j, e_3 = k."),
             )
-    return Feedback.correct_answer(exercise, "L(q) p = q p for every test quaternion: the columns are q·1, q·i, q·j, q·k.")
+    return Feedback.correct_answer(exercise, _("L(q) p = q p for every test quaternion: the columns are q·1, q·i, q·j, q·k."))
 
 
 def _quaternion_env():
@@ -320,19 +322,19 @@ def check_right_matrix_fresh(answer, seed=0):
     """
     exercise = "ex-matrix-forms-right-fresh"
     q = right_numbers(seed)["q"].astype(float)
-    got = as_array(answer, (4, 4), what="a 4x4 matrix")
+    got = as_array(answer, (4, 4), what=_("a 4x4 matrix"))
     expected = _right(q)
     if np.allclose(got, expected, atol=TOL):
-        return Feedback.correct_answer(exercise, "R(q) p = p q for every p.")
+        return Feedback.correct_answer(exercise, _("R(q) p = p q for every p."))
     if np.allclose(got, _left(q), atol=TOL):
-        return Feedback.wrong(exercise, "This is L(q), the matrix of p ↦ q p.",
-                              "Right multiplication differs from left multiplication in the signs of the cross "
-                              "product terms: compute the columns 1·q, i·q, j·q, k·q.")
+        return Feedback.wrong(exercise, _("This is L(q), the matrix of p ↦ q p."),
+                              _("Right multiplication differs from left multiplication in the signs of "
+                                "the cross product terms: compute the columns 1·q, i·q, j·q, k·q."))
     if np.allclose(got, expected.T, atol=TOL):
-        return Feedback.wrong(exercise, "This is the transpose of R(q).", mistake="transpose")
+        return Feedback.wrong(exercise, _("This is the transpose of R(q)."), mistake="transpose")
     column = next(j for j in range(4) if not np.allclose(got[:, j], expected[:, j], atol=TOL))
-    return Feedback.wrong(exercise, f"Column {column + 1} is wrong.",
-                          f"Column {column + 1} is {'1ijk'[column]}·q: the product of the basis quaternion and q.")
+    return Feedback.wrong(exercise, _("Column {column} is wrong.").format(column=column + 1),
+                          _("Column {column} is {unit}·q: the product of the basis quaternion and q.").format(column=column + 1, unit='1ijk'[column]))
 
 
 @checker("ex-matrix-forms-det-fresh")
@@ -352,19 +354,19 @@ def check_det_left_fresh(answer, seed=0):
     got = float(as_array(answer, (), what="a number"))
     expected = float(np.linalg.det(_left(q)))
     if abs(got - expected) <= TOL * max(1.0, abs(expected)):
-        return Feedback.correct_answer(exercise, f"det L(q) = {expected:.0f} = ‖q‖⁴.")
+        return Feedback.correct_answer(exercise, _("det L(q) = {expected:.0f} = ‖q‖⁴.").format(expected=expected))
     n2 = float(q @ q)
     if abs(got - n2) <= TOL * n2:
-        return Feedback.wrong(exercise, "This is ‖q‖², the determinant of the complex 2x2 matrix.",
-                              "L(q) is 4x4: L(q)ᵀL(q) = ‖q‖² I, so (det L(q))² = ‖q‖⁸.")
+        return Feedback.wrong(exercise, _("This is ‖q‖², the determinant of the complex 2x2 matrix."),
+                              _("L(q) is 4x4: L(q)ᵀL(q) = ‖q‖² I, so (det L(q))² = ‖q‖⁸."))
     if abs(got - np.sqrt(n2)) <= TOL * n2:
-        return Feedback.wrong(exercise, "This is ‖q‖.", "L(q)ᵀL(q) = ‖q‖² I; take determinants of both sides.")
-    return Feedback.wrong(exercise, f"det L(q) is not {got:g}.", "L(q)ᵀL(q) = ‖q‖² I, and det L(q) > 0 for q ≠ 0.")
+        return Feedback.wrong(exercise, _("This is ‖q‖."), _("L(q)ᵀL(q) = ‖q‖² I; take determinants of both sides."))
+    return Feedback.wrong(exercise, _("det L(q) is not {got:g}.").format(got=got), _("L(q)ᵀL(q) = ‖q‖² I, and det L(q) > 0 for q ≠ 0."))
 
 
 LEFT_ORDER = WrongClaim("ex-matrix-forms-left-order", (("p", "quaternion"), ("q", "quaternion")),
                         lambda p, q: (_left(qb.multiply(p, q)), _left(q) @ _left(p)),
-                        "p and q commute (parallel vector parts, or one of them real)")
+                        N_("p and q commute (parallel vector parts, or one of them real)"))
 
 
 @checker("ex-matrix-forms-left-order")
@@ -388,7 +390,7 @@ def _conjugate_sides(q):
 
 CONJUGATE_MATRIX = WrongClaim(
     "ex-matrix-forms-conjugate-matrix", (("q", "quaternion"),), _conjugate_sides,
-    "y = 0 (then the two matrices agree; in general the matrix of q̄ is the conjugate transpose)")
+    N_("y = 0 (then the two matrices agree; in general the matrix of q̄ is the conjugate transpose)"))
 
 
 @checker("ex-matrix-forms-conjugate-matrix")
@@ -448,12 +450,15 @@ def check_printed_matrix(answer):
     exercise = "ex-matrix-forms-left-matrix"
     tree = describe(answer)
     if tree[0] != "String" or tree[1].strip().lower().removesuffix(" multiplication") not in ("left", "right"):
-        raise Malformed(f'Expected the string "left" or "right", got {in_words(tree)}.')
+        raise Malformed(_("Expected the string \"left\" or \"right\", got {got}.").format(got=in_words(tree)))
     got = tree[1].strip().lower().removesuffix(" multiplication")
     expected = printed_multiplication()
     if got == expected:
-        return Feedback.correct_answer(exercise, f"M_4 performs {expected} multiplication: M_4(p) M_4(q) = "
-                                                 f"M_4({'pq' if expected == 'left' else 'qp'}).")
-    return Feedback.wrong(exercise, f"M_4 does not perform {got} multiplication.",
-                          "Compare M_4(p) M_4(q) with M_4(pq) and with M_4(qp) for two quaternions that do not "
-                          "commute: a left form keeps the order, a right form reverses it.")
+        return Feedback.correct_answer(
+            exercise, _("M_4 performs left multiplication: M_4(p) M_4(q) = M_4(pq).") if expected == "left" else
+            _("M_4 performs right multiplication: M_4(p) M_4(q) = M_4(qp)."))
+    return Feedback.wrong(exercise, _("M_4 does not perform left multiplication.") if got == "left" else
+                          _("M_4 does not perform right multiplication."),
+                          _("Compare M_4(p) M_4(q) with M_4(pq) and with M_4(qp) for two quaternions "
+                            "that do not commute: a left form keeps the order, a right form reverses "
+                            "it."))

@@ -34,6 +34,7 @@ import numpy as np
 
 import quatbook as qb
 
+from ..i18n import N_, translator
 from ._family import verify_family
 from ._proof import Derivation, check_derivation, prepare
 from ._refute import WrongClaim, check_counterexample
@@ -41,6 +42,8 @@ from ._seeded import rng
 from ._feedback import Feedback, Malformed, as_array, as_quaternion, as_vector, checker, exact_words, near_miss
 from ._plain import Plain, describe, in_words
 from ._quaternion import axis_angle_variants, close_up_to_sign, diagnose_quaternion
+
+_ = translator("exercises")
 
 __all__ = ["check_quaternion_of_turn", "check_rotate_vector", "check_axis_angle", "check_compose",
            "check_compose_axis_angle", "check_x_to_y", "check_reflections", "check_wrong_sandwich",
@@ -115,7 +118,7 @@ def _rotate_verdict(exercise, v, rotor, vector):
     ROTOR, VECTOR = rotor, vector  # noqa: N806 - the names of the exercise's data
     expected = qb.rotate(ROTOR, VECTOR)
     if np.allclose(v, expected, atol=HAND_TOL):
-        return Feedback.correct_answer(exercise, f"q r q̄ = {np.round(expected, 6).tolist()}.")
+        return Feedback.correct_answer(exercise, _("q r q̄ = {rotated}.").format(rotated=np.round(expected, 6).tolist()))
     close = near_miss(v, expected, HAND_TOL, "xyz")
     if close:
         return Feedback.wrong(exercise, close, mistake="rounded")
@@ -131,21 +134,20 @@ def _rotate_verdict(exercise, v, rotor, vector):
             if code is None:
                 return Feedback.wrong(
                     exercise,
-                    "This is the vector part of q r q, without the conjugate.",
-                    "The rotation is r ↦ q r q̄: the last factor is the conjugate q̄ = (w, -x, -y, -z).",
+                    _("This is the vector part of q r q, without the conjugate."),
+                    _("The rotation is r ↦ q r q̄: the last factor is the conjugate q̄ = (w, -x, -y, -z)."),
                 )
-            return Feedback.wrong(exercise, "This is not q r q̄.", mistake=code)
+            return Feedback.wrong(exercise, _("This is not q r q̄."), mistake=code)
     if not np.isclose(np.linalg.norm(v), np.linalg.norm(VECTOR), atol=HAND_TOL):
         return Feedback.wrong(
             exercise,
-            f"Your vector has length {np.linalg.norm(v):.4g}, but a rotation keeps the length "
-            f"{np.linalg.norm(VECTOR):.4g} of r.",
-            "Recompute the two products q r and (q r) q̄ component by component.",
+            _("Your vector has length {norm:.4g}, but a rotation keeps the length {length:.4g} of r.").format(norm=np.linalg.norm(v), length=np.linalg.norm(VECTOR)),
+            _("Recompute the two products q r and (q r) q̄ component by component."),
         )
     return Feedback.wrong(
         exercise,
-        "This has the right length but is not q r q̄.",
-        "Compute q r first (a quaternion with a scalar part), then multiply by q̄ on the right.",
+        _("This has the right length but is not q r q̄."),
+        _("Compute q r first (a quaternion with a scalar part), then multiply by q̄ on the right."),
     )
 
 
@@ -180,44 +182,44 @@ def _axis_angle_verdict(exercise, answer, target):
     AXIS_ANGLE_Q = target  # noqa: N806
     tree = describe(answer)
     if tree[0] not in ("Tuple", "List") or len(tree) != 3:
-        raise Malformed(f"Expected a pair (axis, angle), for example ([1, 0, 0], np.pi / 2); got {in_words(tree)}.")
-    axis = as_array(Plain(tree[1]), (3,), what="an axis (x, y, z)")
-    angle = float(as_array(Plain(tree[2]), (), what="an angle in radians"))
+        raise Malformed(_("Expected a pair (axis, angle), for example ([1, 0, 0], np.pi / 2); got {got}.").format(got=in_words(tree)))
+    axis = as_array(Plain(tree[1]), (3,), what=_("an axis (x, y, z)"))
+    angle = float(as_array(Plain(tree[2]), (), what=_("an angle in radians")))
     scale = np.max(np.abs(axis))
     if scale == 0:
-        return Feedback.wrong(exercise, "The zero vector is not an axis.", "An axis is a nonzero direction.")
+        return Feedback.wrong(exercise, _("The zero vector is not an axis."), _("An axis is a nonzero direction."))
     axis = axis / scale  # any nonzero length is accepted: 1e-10 or 1e200 alike
     axis = axis / np.linalg.norm(axis)
     if abs(angle) > 1e6:
-        return Feedback.wrong(exercise, f"The angle {angle:g} is far too large to name a rotation precisely.",
-                              "Give an angle in radians, between -2π and 2π.")
+        return Feedback.wrong(exercise, _("The angle {angle:g} is far too large to name a rotation precisely.").format(angle=angle),
+                              _("Give an angle in radians, between -2π and 2π."))
     q = qb.from_axis_angle(axis, angle)
     if close_up_to_sign(q, AXIS_ANGLE_Q, HAND_TOL):
-        return Feedback.correct_answer(exercise, "This axis and angle name the rotation.")
+        return Feedback.correct_answer(exercise, _("This axis and angle name the rotation."))
     if close_up_to_sign(q, AXIS_ANGLE_Q, 0.05):
         n = AXIS_ANGLE_Q[1:] / np.linalg.norm(AXIS_ANGLE_Q[1:])
         if min(np.linalg.norm(axis - n), np.linalg.norm(axis + n)) <= HAND_TOL:
             nearest = np.pi * round(angle / np.pi)
-            part = (f"your angle {angle:.6g} is close to {exact_words(nearest)}, but not within 0.001; type "
-                    "it with np.pi, not as a decimal")
+            part = (_("your angle {angle:.6g} is close to {exact}, but not within 0.001; type it with np.pi, "
+              "not as a decimal").format(angle=angle, exact=exact_words(nearest)))
         else:
-            part = (f"your axis, normalized {np.round(axis, 4).tolist()}, is near the right direction but not "
-                    "exactly on it; type its components exactly (whole numbers will do: any length is accepted)")
-        return Feedback.wrong(exercise, f"Close, but not exact: {part}.", mistake="rounded")
+            part = (_("your axis, normalized {axis}, is near the right direction but not exactly on it; type "
+              "its components exactly (whole numbers will do: any length is accepted)").format(axis=np.round(axis, 4).tolist()))
+        return Feedback.wrong(exercise, _("Close, but not exact: {part}.").format(part=part), mistake="rounded")
     if close_up_to_sign(qb.from_axis_angle(axis, 2 * angle), AXIS_ANGLE_Q, HAND_TOL):
         return Feedback.wrong(
             exercise,
-            "Your axis is right, but not the angle.",
+            _("Your axis is right, but not the angle."),
             mistake="angle-of-q",
         )
     if close_up_to_sign(qb.from_axis_angle(axis, np.radians(angle)), AXIS_ANGLE_Q, HAND_TOL):
-        return Feedback.wrong(exercise, f"{angle:g} looks like degrees.", mistake="degrees")
+        return Feedback.wrong(exercise, _("{angle:g} looks like degrees.").format(angle=angle), mistake="degrees")
     if close_up_to_sign(qb.from_axis_angle(axis, -angle), AXIS_ANGLE_Q, HAND_TOL):
-        return Feedback.wrong(exercise, "This turns the other way.", mistake="inverse")
+        return Feedback.wrong(exercise, _("This turns the other way."), mistake="inverse")
     return Feedback.wrong(
         exercise,
-        "This axis and angle name a different rotation.",
-        "Write q = (cos α, n sin α) with a unit vector n: the axis is n, the angle 2α.",
+        _("This axis and angle name a different rotation."),
+        _("Write q = (cos α, n sin α) with a unit vector n: the axis is n, the angle 2α."),
     )
 
 
@@ -380,7 +382,7 @@ def _sandwiches(q, r):
 
 WRONG_SANDWICH = WrongClaim(
     "ex-rotation-wrong-sandwich", (("q", "unit quaternion"), ("r", "vector")), _sandwiches,
-    "q is ±1 or a half turn (q̄ = -q up to sign), or r lies on the axis of q")
+    N_("q is ±1 or a half turn (q̄ = -q up to sign), or r lies on the axis of q"))
 
 
 @checker("ex-rotation-wrong-sandwich")
@@ -403,7 +405,7 @@ def _orders(p, q, r):
 
 SWAPPED_ORDER = WrongClaim(
     "ex-rotation-swapped-order", (("p", "unit quaternion"), ("q", "unit quaternion"), ("r", "vector")), _orders,
-    "p and q commute (the same axis, or one of them ±1) or r is fixed by both orders")
+    N_("p and q commute (the same axis, or one of them ±1) or r is fixed by both orders"))
 
 
 @checker("ex-rotation-swapped-order")

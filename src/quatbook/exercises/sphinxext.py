@@ -56,6 +56,8 @@ from sphinx.util.docutils import SphinxDirective
 from sphinx_exercise.directive import SolutionStartDirective
 from sphinx_exercise.nodes import solution_end_node
 
+from ..i18n import LANGUAGES, N_, translator
+
 __all__ = [
     "HintDirective",
     "hidden_solution_start",
@@ -164,9 +166,25 @@ class hidden_solution_start(nodes.Element):
 
 _LOGGER = logging.getLogger(__name__)
 #: The summary of a closed hint; ``{n}`` is its rung on the exercise's ladder.
-HINT_SUMMARY = "Hint {n}"
+HINT_SUMMARY = N_("Hint {n}")
 _HINT_STYLE = ("border: 1px solid var(--pst-color-border, #d0d7de); border-radius: 4px; "
                "padding: 0.2em 0.8em; margin: 0.4em 0;")
+
+
+def _edition_language(config):
+    """The package's language for the edition being built: Czech for ``language = "cs"``, else English."""
+    return config.language if config.language in LANGUAGES else "en"
+
+
+def hint_summary(number, config):
+    """The summary of a closed hint, "Hint 2", in the language of the edition being built (``config``:
+    Sphinx's; the notebook downloads name their rungs by it too).
+
+    >>> from types import SimpleNamespace
+    >>> hint_summary(2, SimpleNamespace(language="en"))
+    'Hint 2'
+    """
+    return translator("exercises", lang=_edition_language(config))(HINT_SUMMARY).format(n=number)
 
 
 def _ladder(env):
@@ -198,7 +216,7 @@ class HintDirective(SphinxDirective):
         number = ladder["hints"][label] = ladder["hints"].get(label, 0) + 1
         box = nodes.container(classes=["quatbook-hint"] + self.options.get("class", []))
         box["quatbook_hint"] = (label, number)
-        summary = HINT_SUMMARY.format(n=number)
+        summary = hint_summary(number, self.env.config)
         box += nodes.raw("", f'<details class="quatbook-hint" style="{_HINT_STYLE}" data-exercise="{label}">'
                          f"<summary>{summary}</summary>\n", format="html")
         body = nodes.container(classes=["quatbook-hint-body"])
