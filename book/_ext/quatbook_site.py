@@ -224,7 +224,7 @@ def write_edition_chooser(app, exception):
     if exception is not None or app.builder.name != "html" or (app.config.language or "en") != "en":
         return
     root = app.config.root_doc
-    page = CHOOSER.format(title=escape(app.config.project), title_cs=TITLE_CS, root=root)
+    page = CHOOSER.format(title=escape(app.config.html_title or app.config.project), title_cs=TITLE_CS, root=root)
     Path(app.outdir, "index.html").write_text(page, encoding="utf-8")
 
 
