@@ -44,9 +44,17 @@ REPOSITORY_BUTTON = re.compile(r'<a href="([^"]*)"[^>]*class="[^"]*btn-source-re
 
 
 def pages(site: Path) -> list[Path]:
+    """Every page of both editions (the Czech one in cs/), without the root page that chooses between them."""
     return [p for p in sorted(site.rglob("*.html"))
-            if p.relative_to(site).parts[0] not in ("_static", "_sources", "_images")
-            and not (p.stat().st_size < 600 and "http-equiv" in p.read_text(errors="replace"))]
+            if not set(p.relative_to(site).parts[:2]) & {"_static", "_sources", "_images"}
+            and not (p.stat().st_size < 600 and "http-equiv" in p.read_text(errors="replace"))
+            and p != site / "index.html"]
+
+
+def to_edition_root(site: Path, page: Path) -> str:
+    """The page's relative path to the root of its edition (the site's, or cs/ for the Czech one)."""
+    parts = page.relative_to(site).parts
+    return "../" * (len(parts) - 1 - (parts[0] == "cs"))
 
 
 @pytest.fixture(scope="module")
@@ -79,7 +87,8 @@ def build_line_problems(html: str, version: str, date: str) -> list[str]:
     if not match:
         return ["no build line in the footer"]
     line, problems = match.group(1), []
-    if f"Version {version} " not in line + " ":
+    word = "Verze" if '<html lang="cs"' in html else "Version"
+    if f"{word} {version} " not in line + " ":
         problems.append(f"expected version {version}, got {line!r}")
     commit = re.search(r'data-commit="([^"]*)"', line)
     if not commit or not is_commit(commit.group(1)):
@@ -106,7 +115,7 @@ def test_every_page_links_the_index(site):
     for page in pages(site):
         if page.name == "genindex.html":
             continue  # the index itself (the theme gives it no sidebar); its footer links it all the same
-        to_root = "../" * (len(page.relative_to(site).parts) - 1)
+        to_root = to_edition_root(site, page)
         found = index_link_problems(page.read_text(encoding="utf-8"), to_root)
         if found:
             problems[page.relative_to(site).as_posix()] = found
@@ -189,6 +198,8 @@ def repository_button_problems(html: str, source: str | None, repo_url: str) -> 
 def page_source(site: Path, page: Path) -> str | None:
     """The repository path of a page's source (book/rotation.md), or None for a generated page."""
     rel = page.relative_to(site).with_suffix(".md")
+    if rel.parts[0] == "cs":  # the Czech edition's page is made from the same source
+        rel = Path(*rel.parts[1:])
     return rel.as_posix() if (ROOT / rel).is_file() else None
 
 

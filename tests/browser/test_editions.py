@@ -1,0 +1,59 @@
+"""The two editions in the browser: the switch between them, and each edition's own search.
+
+(Every per-page test of this directory, errors, requests, MathJax, images, axe, weight and the phone
+checks, runs on the pages of both editions: ``site_pages`` lists the Czech ones under ``cs/`` too.)
+"""
+
+from __future__ import annotations
+
+import pytest
+
+pytestmark = pytest.mark.xdist_group("editions")
+
+
+@pytest.mark.parametrize("viewport", ["desktop", "phone"])
+def test_the_switch_leads_to_the_same_page_in_czech_and_back(fresh_page, viewport):
+    page = fresh_page("book/rotation.html", viewport).page
+    english_title = page.locator("article h1").first.inner_text()
+    page.locator("a.quatbook-language:visible").click()
+    page.wait_for_url("**/cs/book/rotation.html")
+    assert page.evaluate("document.documentElement.lang") == "cs"
+    czech_title = page.locator("article h1").first.inner_text()
+    assert czech_title.split()[0] == english_title.split()[0] == "4.", (english_title, czech_title)
+    assert "kvaternion" in czech_title.lower(), czech_title
+    page.locator("a.quatbook-language:visible").click()
+    page.wait_for_url("**/book/rotation.html")
+    assert "/cs/" not in page.url and page.locator("article h1").first.inner_text() == english_title
+
+
+def test_the_root_page_leads_to_each_edition(fresh_page):
+    page = fresh_page("index.html").page
+    page.get_by_role("link", name="Česky").click()
+    page.wait_for_url("**/cs/book/intro.html")
+    assert page.evaluate("document.documentElement.lang") == "cs"
+
+
+def _results(page, query):
+    page.goto(page.url.split("search.html")[0] + f"search.html?q={query}")
+    page.wait_for_function("() => !!document.querySelector('#search-results p.search-summary, "
+                           "#search-results h2') && !document.querySelector('#search-progress:not(:empty)')"
+                           " || document.querySelectorAll('#search-results li').length > 0", timeout=30_000)
+    page.wait_for_timeout(300)
+    return page.locator("#search-results li a").all_inner_texts()
+
+
+@pytest.mark.parametrize(("edition", "query", "expected"), [
+    ("", "quaternion", "Rotations by quaternions"),
+    ("cs/", "kvaternion", "Rotace pomocí kvaternionů"),
+    ("cs/", "Rodriguesova", "Rotace pomocí kvaternionů"),
+])
+def test_each_edition_searches_its_own_text(fresh_page, edition, query, expected):
+    page = fresh_page(f"{edition}search.html").page
+    titles = _results(page, query)
+    assert any(expected in title for title in titles), (query, titles[:10])
+
+
+def test_the_czech_search_finds_no_english_only_word(fresh_page):
+    """The twin: a word only the English text has is not found in the Czech edition."""
+    page = fresh_page("cs/search.html").page
+    assert _results(page, "sandwiched") == []
