@@ -82,8 +82,8 @@ def test_czech_keeps_every_formula_byte_for_byte():
 
 
 def test_every_text_the_ledger_shows_is_in_the_catalogue():
-    """Every claim's title, reasons (claim and twin), twin description, limits and prose arguments, and the
-    errata's places and checks, are messages of the catalogue: nothing the ledger shows stays English."""
+    """Every claim's title, reasons (claim and twin), twin description, limits and prose arguments are
+    messages of the catalogue: nothing the ledger shows stays English (the errata page: below)."""
     have = {m.id for m in _messages() if isinstance(m.id, str)}
     shown = []
     for label in proofs.labels():
@@ -91,10 +91,6 @@ def test_every_text_the_ledger_shows_is_in_the_catalogue():
         shown += [c.title, c.twin.description, c.limits, c.twin.where or ""]
         shown += [s.reason for s in c.steps + c.twin.steps]
         shown += [why for _, why in c.argued]
-    for e in proofs.errata():
-        shown.append(e["where"])
-        shown += [e["check"].template, *(f for f in e["check"].fields.values())] if isinstance(
-            e["check"], Message) else [e["check"]]
     missing = sorted({t for t in shown if t and t not in have})
     assert missing == []
 
@@ -146,6 +142,9 @@ def test_the_errata_page_in_czech(czech):
     assert "<dt>otištěno</dt>" in html and "<dt>opraveno</dt>" in html
     assert "slajd „Kvaterniony - definice“" in html
     assert " [roznásobení]" in html or " [goniometrická substituce]" in html  # a twin's reason and method
+    for e in proofs.errata():  # its places and checks are catalogue messages (a check: reason and method)
+        assert tr(e["where"]) != e["where"] and tr(e["check"]) != e["check"]
+        assert isinstance(e["check"], Message) or e["check"] in {m.id for m in _messages()}
 
 
 def test_czech_plural_forms(czech):
