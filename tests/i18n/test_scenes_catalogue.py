@@ -67,7 +67,8 @@ def test_a_figure_in_czech_and_in_english_unchanged(language):
     czech = SceneOutput(scene, {}, "../_static/scenes/").html()
     assert f'alt="{_messages()[scene.alt]}"' in czech and scene.alt not in czech
     assert ">Otočit ve 3D</button>" in czech and "Celé okno" in czech and "Interaktivní 3D pohled: " in czech
-    assert 'src="../_static/scenes/rodrigues.cs.png"' in czech and "scene=rodrigues.cs.scene.json.gz" in czech
+    assert 'src="../_static/scenes/rodrigues.cs.png"' in czech
+    assert "player.cs.html?scene=rodrigues.cs.scene.json.gz" in czech
     assert 'data-scene="rodrigues"' in czech
     assert "osa n</span>" in czech  # the colour key
     language("en")
@@ -119,6 +120,19 @@ def test_each_language_writes_its_own_files(language, tmp_path):
     assert czech["png"].name == "double-cover-full-turn.cs.png"
     assert czech["scene"].name == "double-cover-full-turn.cs.scene.json.gz"
     assert english["png"].exists() and english["png"].read_bytes() != czech["png"].read_bytes()
+    # the player page too: its language, title and error messages
+    assert english["viewer"].name == "player.html" and czech["viewer"].name == "player.cs.html"
+    page = czech["viewer"].read_text(encoding="utf-8")
+    assert '<html lang="cs">' in page and "<title>Interaktivní 3D pohled</title>" in page
+    assert '<html lang="en">' in english["viewer"].read_text(encoding="utf-8")
+
+
+def test_the_player_page_is_translated_only_as_it_is(language):
+    from quatbook.scenes.explorable import player_page
+
+    language("cs")
+    with pytest.raises(ValueError, match="Expected player.html to contain '<title>Interactive 3D view</title>'"):
+        player_page('<html lang="en"><title>3D</title>')
 
 
 def test_an_emptied_or_fuzzy_entry_is_rejected(tmp_path):

@@ -188,7 +188,8 @@ def write_scene(name, output_dir=None):
     out = Path(output_dir) if output_dir is not None else default_output_dir()
     out.mkdir(parents=True, exist_ok=True)
     assets = write_player_assets(out)
-    files = {"viewer": assets[_render.VIEWER_NAME]} if _render.VIEWER_NAME in assets else {}
+    viewer = _render.viewer_name()
+    files = {"viewer": assets[viewer]} if viewer in assets else {}
     stem = scene_stem(name)  # the language's own files: a picture's labels are drawn in it
     if scene.kind == "explorable":
         files["png"], files["states"] = write_explorable(scene.builder(), out, name=stem)

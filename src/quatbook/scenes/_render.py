@@ -82,6 +82,13 @@ LABEL_FONT_SIZE = 30
 VIEWER_NAME = "player.html"
 
 
+def viewer_name() -> str:
+    """The player page in the language in use: ``player.html``, or ``player.<lang>.html``."""
+    from ._text import scene_stem
+
+    return scene_stem(VIEWER_NAME[:-len(".html")]) + ".html"
+
+
 def new_plotter(window_size=WINDOW_SIZE, *, lights="light_kit"):
     """Create the book's off-screen plotter: white background, fixed size.
 
@@ -386,7 +393,7 @@ def scene_html(name, alt, url_prefix, *, legend=(), interactive=True, media="png
     ]
     bar = []
     if interactive:
-        viewer = f"{url_prefix}{VIEWER_NAME}?scene={stem}{SCENE_SUFFIX}"
+        viewer = f"{url_prefix}{viewer_name()}?scene={stem}{SCENE_SUFFIX}"
         title = html.escape(_("Interactive 3D view: {alt}"), quote=True).format(alt=esc_alt)
         parts.append(f'<iframe hidden data-src="{viewer}" title="{title}"></iframe>')
         bar.append(

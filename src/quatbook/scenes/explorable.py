@@ -527,7 +527,39 @@ def write_player_assets(output_dir):
         if not target.exists() or target.read_bytes() != src.read_bytes():
             shutil.copyfile(src, target)
         written[name] = target
+    viewer = _render.viewer_name()
+    if PLAYER_PAGE in written and viewer != PLAYER_PAGE:  # the player page in the language in use
+        page = player_page(written[PLAYER_PAGE].read_text(encoding="utf-8"))
+        target = out / viewer
+        if not target.exists() or target.read_text(encoding="utf-8") != page:
+            target.write_text(page, encoding="utf-8")
+        written[viewer] = target
     return written
+
+
+def player_page(english: str) -> str:
+    """``player.html`` in the language in use: its ``lang``, its title and its two error messages.
+
+    Raises
+    ------
+    ValueError
+        If the page no longer has one of the English texts it translates (the page changed).
+    """
+    from quatbook import i18n
+
+    texts = {
+        '<html lang="en">': f'<html lang="{i18n.language()}">',
+        "<title>Interactive 3D view</title>": "<title>" + html.escape(_("Interactive 3D view")) + "</title>",
+        '"No scene given (?scene=NAME.scene.json.gz)."':
+            json.dumps(_("No scene given (?scene=NAME.scene.json.gz)."), ensure_ascii=False),
+        '"Could not load the scene: "': json.dumps(_("Could not load the scene: "), ensure_ascii=False),
+    }
+    page = english
+    for old, new in texts.items():
+        if page.count(old) != 1:
+            raise ValueError(f"Expected player.html to contain {old!r} once, got {page.count(old)}.")
+        page = page.replace(old, new)
+    return page
 
 
 def write_explorable(explorable, output_dir, *, name=None):
