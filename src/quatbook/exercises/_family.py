@@ -87,7 +87,8 @@ def _parse_domain(domain):
     if not bounds[0] < bounds[1]:
         raise Malformed(_("The interval must have t_min < t_max, got {interval}.").format(interval=tuple(bounds)))
     if bounds[1] - bounds[0] > 1e6:
-        raise Malformed(_("The interval {interval} is too long to sample; use one of length at most 10^6.").format(interval=tuple(bounds)))
+        raise Malformed(_("The interval {interval} is too long to sample; use one of length at most 10^6.").format(
+                            interval=tuple(bounds)))
     return tuple(float(b) for b in bounds)
 
 
@@ -161,10 +162,12 @@ def as_family(answer, what=N_("a family of quaternions q(t)")):
         bad = ~np.all(np.isfinite(values), axis=-1)
         if np.any(bad):
             t = ts[np.argmax(bad)]
-            raise StudentError(_("Your formula is undefined (NaN or infinite) at {name} = {t:.4g}.").format(name=name, t=t))
+            raise StudentError(_("Your formula is undefined (NaN or infinite) at {name} = {t:.4g}.").format(
+                                   name=name, t=t))
         imaginary = np.any(np.abs(values.imag) > 1e-9, axis=-1)
         if np.any(imaginary):
-            raise StudentError(_("Your formula is not real at {name} = {t:.4g}.").format(name=name, t=ts[np.argmax(imaginary)]))
+            raise StudentError(_("Your formula is not real at {name} = {t:.4g}.").format(
+                                   name=name, t=ts[np.argmax(imaginary)]))
         return np.ascontiguousarray(values.real)
 
     return Family(evaluate, domain, symbolic=matrix, symbol=symbol)
@@ -271,7 +274,8 @@ def verify_family(exercise, answer, u, w, solves, diagnose, residual):
     if gap > MAX_GAP:
         if gap_mod_pi <= MAX_GAP:
             return Feedback.wrong(
-                exercise, _("Your family misses, for example, q = {shown}: the negatives of its values.").format(shown=shown),
+                exercise, _("Your family misses, for example, q = {shown}: the negatives of its values.").format(
+                              shown=shown),
                 mistake="minus-q",
             )
         return Feedback.wrong(

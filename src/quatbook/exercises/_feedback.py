@@ -391,8 +391,8 @@ def _verdict(exercise, function, answer, args, kwargs):
     except Exception as error:  # a bug of the checker must not show the student a traceback
         return Feedback.malformed(
             exercise,
-            _("The checker failed on this answer with an internal error ({name}: {error}). This is a "
-              "bug of the checker, not of your answer: please report it.").format(name=type(error).__name__, error=error),
+            _("The checker failed on this answer with an internal error ({name}: {error}). This is a bug of the "
+              "checker, not of your answer: please report it.").format(name=type(error).__name__, error=error),
         )
 
 
@@ -427,10 +427,12 @@ def _refuse_leaf(tree, what):
         raise Malformed(_("Expected {what}, got {got}.{extra}").format(what=what, got=_what_it_is(tree), extra=extra))
     strangers = undefined_of(tree)
     if strangers:
-        raise Malformed(_("Expected {what}; your answer contains {strangers}, which the checker does not evaluate.").format(what=what, strangers=', '.join(strangers)))
+        raise Malformed(_("Expected {what}; your answer contains {strangers}, which the checker does not evaluate.").format(
+                            what=what, strangers=', '.join(strangers)))
     names = symbols_of(tree)
     if names:
-        raise Malformed(_("Expected {what}, got an expression in {names}; give its value.").format(what=what, names=', '.join(sorted(names))))
+        raise Malformed(_("Expected {what}, got an expression in {names}; give its value.").format(
+                            what=what, names=', '.join(sorted(names))))
 
 
 def _to_number(tree, allow_complex):
@@ -593,7 +595,8 @@ def as_function(answer, what=N_("a function")):
         raise Unanswered
     if tree[0] != "Callable":
         raise Malformed(
-            _("Expected {what}, got {got}. Define it with def and assign the function itself (no parentheses).").format(what=what, got=_what_it_is(tree))
+            _("Expected {what}, got {got}. Define it with def and assign the function itself (no parentheses).").format(
+                what=what, got=_what_it_is(tree))
         )
     return StudentFunction(answer)
 
@@ -650,7 +653,8 @@ def call_many(function, argument_lists, time_limit=None):
             if name in _UNNAMED:  # the child's words for an exception without a readable name
                 name = _(name)
             detail = f" ({message})" if message else ""
-            raise StudentError(_("Your function raised {name}{detail} for the input {input}.").format(name=name, detail=detail, input=show_input(args)))
+            raise StudentError(_("Your function raised {name}{detail} for the input {input}.").format(
+                                   name=name, detail=detail, input=show_input(args)))
     return results
 
 
@@ -696,12 +700,14 @@ def as_returned(value, shape, what, context):
         raise Unanswered
     if tree[0] == "None":
         raise StudentError(
-            _("{context} your function returned None, not {what}. Does it end with a return statement?").format(context=context, what=what)
+            _("{context} your function returned None, not {what}. Does it end with a return statement?").format(
+                context=context, what=what)
         )
     try:
         return as_array(Plain(tree), shape, what=what)
     except Malformed as error:
-        raise StudentError(_("{context} your function returned something unusable: {error}").format(context=context, error=error)) from None
+        raise StudentError(_("{context} your function returned something unusable: {error}").format(
+                               context=context, error=error)) from None
 
 
 _RELATIONS = {"Equality", "Unequality", "StrictLessThan", "LessThan", "StrictGreaterThan", "GreaterThan",
@@ -757,7 +763,8 @@ def as_sympy(answer, names=None, what=N_("a sympy expression")):
     if head == "Bool":
         raise Malformed(_("Expected {what}, got the truth value {got}.").format(what=what, got=tree[1]))
     if head == "Unknown" and tree[1].startswith("the sympy object ") and tree[1][17:] in _RELATIONS:
-        raise Malformed(_("Expected {what}, got an equation or truth value ({relation}); give the expression itself.").format(what=what, relation=tree[1][17:]))
+        raise Malformed(_("Expected {what}, got an equation or truth value ({relation}); give the expression itself.").format(
+                            what=what, relation=tree[1][17:]))
     if head == "TooLarge":
         raise Malformed(_("Your answer is too large to check: {got}.").format(got=tree[1]))
     if head in ("List", "Tuple", "Array", "Matrix", "Quaternion"):
@@ -766,25 +773,29 @@ def as_sympy(answer, names=None, what=N_("a sympy expression")):
         except ValueError:
             shape, leaves = None, []
         if shape is None or len(shape) not in (1, 2) or not leaves:
-            raise Malformed(_("Expected {what}, got a list or array that is not a matrix of sympy expressions.").format(what=what))
+            raise Malformed(_("Expected {what}, got a list or array that is not a matrix of sympy expressions.").format(
+                                what=what))
     elif is_expression(tree):
         shape, leaves = None, [tree]
     else:
         raise Malformed(_("Expected {what}, got {got}.").format(what=what, got=_what_it_is(tree)))
     for leaf in leaves:
         if leaf[0] == "Unknown" and leaf[1].startswith("the sympy object ") and leaf[1][17:] in _RELATIONS:
-            raise Malformed(_("Expected {what}; an entry is an equation or truth value, not an expression.").format(what=what))
+            raise Malformed(_("Expected {what}; an entry is an equation or truth value, not an expression.").format(
+                                what=what))
         if not is_expression(leaf):
             raise Malformed(_("Expected {what}; an entry is {got}.").format(what=what, got=_what_it_is(leaf)))
     strangers = [s for leaf in leaves for s in undefined_of(leaf)]
     if strangers:
         raise Malformed(_("Expected {what}; yours contains {strangers}, which the checker does not evaluate. Use "
-          "sympy's own functions (sin, cos, sqrt, exp, ...) and symbols.").format(what=what, strangers=', '.join(dict.fromkeys(strangers))))
+                          "sympy's own functions (sin, cos, sqrt, exp, ...) and symbols.").format(
+                            what=what, strangers=', '.join(dict.fromkeys(strangers))))
     found = set().union(*(symbols_of(leaf) for leaf in leaves))
     if names is not None:
         unknown = sorted(found - set(names))
         if unknown:
-            raise Malformed(_("Use only the symbols {names}; yours contains {unknown}.").format(names=', '.join(names), unknown=', '.join(unknown)))
+            raise Malformed(_("Use only the symbols {names}; yours contains {unknown}.").format(
+                                names=', '.join(names), unknown=', '.join(unknown)))
     else:
         names = {name: sympy.Symbol(name, real=True) for name in found}
     size = max(terms(leaf) for leaf in leaves)
@@ -799,7 +810,8 @@ def as_sympy(answer, names=None, what=N_("a sympy expression")):
     except ValueError as error:
         if "too large" in str(error):
             raise Malformed(_("Your expression is too large to check: it has a power with a huge exponent.")) from None
-        raise Malformed(_("Expected {what}; yours contains NaN or an infinity (a division by zero?).").format(what=what)) from None
+        raise Malformed(_("Expected {what}; yours contains NaN or an infinity (a division by zero?).").format(
+                            what=what)) from None
     if shape is None:
         return entries[0]
     if len(shape) == 1:

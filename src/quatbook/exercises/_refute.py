@@ -79,7 +79,8 @@ def _values(claim, answer):
     elif tree[0] in ("Tuple", "List", "Array") and len(tree) == n + 1 and tree[0] != "Array":
         items = tree[1:]
     else:
-        raise Malformed(_("Expected a counterexample {example}: {n} parts, got {got}.").format(example=claim.example(), n=n, got=in_words(tree)))
+        raise Malformed(_("Expected a counterexample {example}: {n} parts, got {got}.").format(
+                            example=claim.example(), n=n, got=in_words(tree)))
     values = []
     for (name, kind), item in zip(claim.parts, items):
         shape, what = PARTS[kind]
@@ -87,7 +88,8 @@ def _values(claim, answer):
         if kind == "unit quaternion":
             norm = np.linalg.norm(value)
             if not np.isfinite(norm) or norm < 1e-9 or norm > 1e12:
-                raise Malformed(_("{name} must be a nonzero quaternion of moderate size (it is normalized); got norm {norm:.3g}.").format(name=name, norm=norm))
+                raise Malformed(_("{name} must be a nonzero quaternion of moderate size (it is normalized); got norm "
+                                  "{norm:.3g}.").format(name=name, norm=norm))
             value = value / norm
         elif kind == "parameter":
             if not 0 <= float(value) <= 1:
@@ -96,7 +98,8 @@ def _values(claim, answer):
         elif kind == "number":
             value = float(value)
         if np.max(np.abs(value), initial=0.0) > 1e6:
-            raise Malformed(_("{name} is too large ({largest:.3g}); use numbers below 10^6.").format(name=name, largest=np.max(np.abs(value))))
+            raise Malformed(_("{name} is too large ({largest:.3g}); use numbers below 10^6.").format(
+                                name=name, largest=np.max(np.abs(value))))
         values.append(value)
     return values
 
@@ -126,6 +129,9 @@ def check_counterexample(claim: WrongClaim, answer) -> Feedback:
     scale = 1.0 + float(max(np.max(np.abs(left)), np.max(np.abs(right))))
     shown = [np.array2string(np.atleast_1d(x), precision=4, separator=", ", suppress_small=True) for x in (left, right)]
     if gap <= MARGIN * scale:
-        return Feedback.wrong(claim.exercise, _("For your data both sides are {left}: the claim holds there, so it is not a counterexample.").format(left=shown[0]),
-                              _("The claim happens to hold when {holds_when}; choose data away from that.").format(holds_when=_(claim.holds_when)))
-    return Feedback.correct_answer(claim.exercise, _("A counterexample: the claim's two sides are {left} and {right} for your data.").format(left=shown[0], right=shown[1]))
+        return Feedback.wrong(claim.exercise, _("For your data both sides are {left}: the claim holds there, so it "
+                                                "is not a counterexample.").format(left=shown[0]),
+                              _("The claim happens to hold when {holds_when}; choose data away from that.").format(
+                                  holds_when=_(claim.holds_when)))
+    return Feedback.correct_answer(claim.exercise, _("A counterexample: the claim's two sides are {left} and {right} "
+                                                     "for your data.").format(left=shown[0], right=shown[1]))

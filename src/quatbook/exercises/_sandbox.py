@@ -409,8 +409,9 @@ class StudentFunction:
         except _Timeout:
             pending = show(argument_lists[len(results)])
             if self._deadline() - time.monotonic() <= 0.01:
-                message = (_("Your function used up the {limit:g} s that one check may take: it was called "
-                  "{calls} times and had not returned for the input {pending}.").format(limit=self._limit(), calls=self.calls, pending=pending))
+                message = (_("Your function used up the {limit:g} s that one check may take: it was called {calls} "
+                             "times and had not returned for the input {pending}.").format(
+                               limit=self._limit(), calls=self.calls, pending=pending))
             else:
                 message = (_("Your function did not return within {limit:g} s for the input {pending}. Is there a "
                   "loop that never ends?").format(limit=CALL_TIME_LIMIT, pending=pending))

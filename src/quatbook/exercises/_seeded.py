@@ -42,10 +42,13 @@ def as_seed(seed):
     if tree[0] == "Integer" and 0 <= int(tree[1]) <= MAX_SEED:
         return int(tree[1])
     if tree[0] == "Integer":
-        raise Malformed(_("Expected the seed to be a whole number from 0 to {max_seed}, got {got}.").format(max_seed=MAX_SEED, got=tree[1]))
+        raise Malformed(_("Expected the seed to be a whole number from 0 to {max_seed}, got {got}.").format(
+                            max_seed=MAX_SEED, got=tree[1]))
     if tree[0] == "String":
-        raise Malformed(_("Expected the seed to be a whole number such as your student number 123456, got the string {got!r}.").format(got=tree[1]))
-    raise Malformed(_("Expected the seed to be a whole number such as your student number 123456, got {got}.").format(got=in_words(tree)))
+        raise Malformed(_("Expected the seed to be a whole number such as your student number 123456, got the string "
+                          "{got!r}.").format(got=tree[1]))
+    raise Malformed(_("Expected the seed to be a whole number such as your student number 123456, got {got}.").format(
+                        got=in_words(tree)))
 
 
 def rng(exercise, seed):

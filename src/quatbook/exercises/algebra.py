@@ -130,8 +130,10 @@ def _as_symbolic_quaternion(answer, names):
 
     expr = as_sympy(answer, names, what=_("four sympy expressions (a Matrix or a list)"))
     if not isinstance(expr, sp.MatrixBase) or expr.shape not in ((4, 1), (1, 4)):
-        shape = _("a {rows}×{cols} matrix").format(rows=expr.shape[0], cols=expr.shape[1]) if isinstance(expr, sp.MatrixBase) else _("one expression")
-        raise Malformed(_("Expected four components (w, x, y, z): a sympy Matrix or a list of four expressions; got {shape}.").format(shape=shape))
+        shape = (_("a {rows}×{cols} matrix").format(rows=expr.shape[0], cols=expr.shape[1])
+                 if isinstance(expr, sp.MatrixBase) else _("one expression"))
+        raise Malformed(_("Expected four components (w, x, y, z): a sympy Matrix or a list of four expressions; got "
+                          "{shape}.").format(shape=shape))
     return sp.Matrix(list(expr))
 
 
@@ -263,15 +265,18 @@ def check_multiply_function(answer):
             )
         if np.allclose(got, _without_cross(p, q), atol=TOL):
             return Feedback.wrong(
-                exercise, _("{context} the cross product v1 × v2 is missing from the vector part.").format(context=context),
+                exercise, _("{context} the cross product v1 × v2 is missing from the vector part.").format(
+                              context=context),
                 _("The vector part is s1 v2 + s2 v1 + v1 × v2."),
             )
         return Feedback.wrong(
             exercise,
-            _("{context} your function returns {got}, but p q = {expected}.").format(context=context, got=np.round(got, 4).tolist(), expected=np.round(expected, 4).tolist()),
+            _("{context} your function returns {got}, but p q = {expected}.").format(
+                context=context, got=np.round(got, 4).tolist(), expected=np.round(expected, 4).tolist()),
             _("Check it on the units first: i j = k, j k = i, k i = j, i² = -1."),
         )
-    return Feedback.correct_answer(exercise, _("Your function agrees with the Hamilton product on {count} pairs.").format(count=len(pairs)))
+    return Feedback.correct_answer(exercise, _("Your function agrees with the Hamilton product on {count} pairs.").format(
+                                                 count=len(pairs)))
 
 
 #: The rows and columns of the table of ex-algebra-units-table, in this order.
@@ -288,10 +293,12 @@ def _unit_name(q):
 
 def _unit_of(item, row, col):
     if item[0] != "String":
-        raise Malformed(_("Row {row}, column {col}: expected one of {units} as a string, such as '-k'; got {got}.").format(row=row, col=col, units=', '.join(UNITS), got=in_words(item)))
+        raise Malformed(_("Row {row}, column {col}: expected one of {units} as a string, such as '-k'; got {got}.").format(
+                            row=row, col=col, units=', '.join(UNITS), got=in_words(item)))
     text = "".join(item[1].split()).lstrip("+")
     if text not in UNITS:
-        raise Malformed(_("Row {row}, column {col}: expected one of {units}, got {got!r}.").format(row=row, col=col, units=', '.join(UNITS), got=item[1]))
+        raise Malformed(_("Row {row}, column {col}: expected one of {units}, got {got!r}.").format(
+                            row=row, col=col, units=', '.join(UNITS), got=item[1]))
     return text
 
 
@@ -312,7 +319,8 @@ def check_units_table(answer):
     tree = describe(answer)
     if tree[0] not in ("List", "Tuple") or len(tree) != 9 or any(r[0] not in ("List", "Tuple") or len(r) != 9
                                                                    for r in tree[1:]):
-        raise Malformed(_("Expected a table: 8 rows of 8 strings (rows and columns in the order {units}); got {got}.").format(units=', '.join(UNITS), got=in_words(tree)))
+        raise Malformed(_("Expected a table: 8 rows of 8 strings (rows and columns in the order {units}); got {got}.").format(
+                            units=', '.join(UNITS), got=in_words(tree)))
     wrong = []
     for r, (a, row) in enumerate(zip(UNITS, tree[1:]), 1):
         for c, (b, item) in enumerate(zip(UNITS, row[1:]), 1):
@@ -321,14 +329,16 @@ def check_units_table(answer):
             if got != expected:
                 wrong.append((a, b, got, expected))
     if not wrong:
-        return Feedback.correct_answer(exercise, _("All 64 products are right: a group of order 8 (the quaternion group Q₈), not commutative, "
-          "with -1 the only element of order 2."))
+        return Feedback.correct_answer(exercise, _("All 64 products are right: a group of order 8 (the quaternion "
+                                                   "group Q₈), not commutative, with -1 the only element of order 2."))
     a, b, got, expected = wrong[0]
     reversed_order = _unit_name(qb.multiply(_UNIT_Q[b], _UNIT_Q[a]))
-    message = _("{count} of the 64 entries are wrong; the first is row {a}, column {b}: {a}·{b} is not {got}.").format(count=len(wrong), a=a, b=b, got=got)
+    message = _("{count} of the 64 entries are wrong; the first is row {a}, column {b}: {a}·{b} is not {got}.").format(
+                  count=len(wrong), a=a, b=b, got=got)
     if got == reversed_order:
         return Feedback.wrong(exercise, message, _("Row a, column b is a·b (a on the left)."), mistake="wrong-order")
-    return Feedback.wrong(exercise, message, _("Use i² = j² = k² = ijk = -1: ij = k, jk = i, ki = j, and the reversed products have the opposite sign."))
+    return Feedback.wrong(exercise, message, _("Use i² = j² = k² = ijk = -1: ij = k, jk = i, ki = j, and the "
+                                               "reversed products have the opposite sign."))
 
 
 #: Every Fibonacci point of the unit sphere must be this near a value of a family of square roots of -1.
@@ -349,7 +359,8 @@ def _parse_box(tree):
 
     box = as_array(Plain(tree), (2, 2), what=_("a box ((u_min, u_max), (v_min, v_max))"))
     if not (box[0, 0] < box[0, 1] and box[1, 0] < box[1, 1]) or np.max(np.abs(box)) > 1e3:
-        raise Malformed(_("Expected a box ((u_min, u_max), (v_min, v_max)) with min < max and entries below 1000, got {box}.").format(box=box.tolist()))
+        raise Malformed(_("Expected a box ((u_min, u_max), (v_min, v_max)) with min < max and entries below 1000, "
+                          "got {box}.").format(box=box.tolist()))
     return box
 
 
@@ -408,15 +419,19 @@ def check_square_roots(answer):
     if np.max(bad) > 1e-8:
         k = int(np.argmax(bad))
         shown = np.array2string(qs[k], precision=4, separator=", ", suppress_small=True)
-        return Feedback.wrong(exercise, _("Your family contains q = {shown}, whose square is {square}, not -1.").format(shown=shown, square=np.array2string(squares[k], precision=4, separator=', ')),
+        return Feedback.wrong(exercise, _("Your family contains q = {shown}, whose square is {square}, not -1.").format(
+                                            shown=shown,
+                                            square=np.array2string(squares[k], precision=4, separator=', ')),
                               _("Write q = (s, v): q² = (s² - ‖v‖², 2 s v). Which s and v make that (-1, 0)?"))
     near = np.min(np.linalg.norm(_sphere_points()[:, None, :] - qs[None, :, 1:], axis=2), axis=1)
     if np.max(near) > _COVER:
         missed = _sphere_points()[int(np.argmax(near))]
-        return Feedback.wrong(exercise, _("Every value is a solution, but the family misses some: for example q = (0, {x:.3f}, {y:.3f}, {z:.3f}).").format(x=missed[0], y=missed[1], z=missed[2]),
+        return Feedback.wrong(exercise, _("Every value is a solution, but the family misses some: for example q = "
+                                          "(0, {x:.3f}, {y:.3f}, {z:.3f}).").format(
+                                            x=missed[0], y=missed[1], z=missed[2]),
                               _("The solutions form a whole sphere: two parameters are needed."), mistake="incomplete")
-    return Feedback.correct_answer(exercise, _("Every value squares to -1 and the family covers the whole sphere {s = 0, x² + y² + z² = 1} of "
-      "unit pure quaternions."))
+    return Feedback.correct_answer(exercise, _("Every value squares to -1 and the family covers the whole sphere {s "
+                                               "= 0, x² + y² + z² = 1} of unit pure quaternions."))
 
 
 def _quaternion_env():

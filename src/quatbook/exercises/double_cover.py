@@ -138,7 +138,8 @@ def check_matrix_of_q(answer):
     names = {"s": s, "x": x, "y": y, "z": z}
     m = as_sympy(answer, names, what=_("a 3×3 sympy Matrix in s, x, y, z"))
     if not isinstance(m, sp.MatrixBase) or m.shape != (3, 3):
-        got = _("a {rows}×{cols} matrix").format(rows=m.shape[0], cols=m.shape[1]) if isinstance(m, sp.MatrixBase) else _("one expression")
+        got = (_("a {rows}×{cols} matrix").format(rows=m.shape[0], cols=m.shape[1])
+               if isinstance(m, sp.MatrixBase) else _("one expression"))
         raise Malformed(_("Expected a 3×3 sympy Matrix in s, x, y, z; got {got}.").format(got=got))
     q = _UNIT_POINTS
     values = np.broadcast_to(numeric(m, dict(zip("sxyz", q))), (3, 3, q.shape[1]))
@@ -154,7 +155,8 @@ def check_matrix_of_q(answer):
         else:
             how = _("numerically at 25 random unit q; sympy did not finish the proof in the time limit")
         extra = _(" Every entry is unchanged by q ↦ -q, so q and -q give the same rotation.") if even else ""
-        return Feedback.correct_answer(exercise, _("This is the matrix of v ↦ q v q̄ (checked {how}).").format(how=how) + extra)
+        return Feedback.correct_answer(exercise, _("This is the matrix of v ↦ q v q̄ (checked {how}).").format(
+                                                     how=how) + extra)
     if verdict == "close":
         return Feedback.wrong(exercise, _("This is close to the matrix of v ↦ q v q̄, but not equal to it."),
                               mistake="rounded")
@@ -251,7 +253,8 @@ def check_fiber(answer):
         except StudentError as error:
             raise StudentError(_("For p = {p}: {error}").format(p=p.round(4).tolist(), error=error), error.mistake) from None
         if not verdict.correct:
-            return Feedback(exercise, verdict.status, _("For p = {p}: {message}").format(p=p.round(4).tolist(), message=verdict.message),
+            return Feedback(exercise, verdict.status, _("For p = {p}: {message}").format(
+                                                          p=p.round(4).tolist(), message=verdict.message),
                             verdict.hint, verdict.mistake)
     return Feedback.correct_answer(
         exercise,
@@ -297,7 +300,8 @@ def check_kernel(answer):
     exercise = "ex-double-cover-kernel"
     tree = describe(answer)
     if tree[0] not in ("List", "Tuple", "Array", "Matrix") or tree[0] == "Array" and len(tree[1]) != 2:
-        raise Malformed(_("Expected a list of quaternions, such as [[1, 0, 0, 0], ...]; got {got}.").format(got=in_words(tree)))
+        raise Malformed(_("Expected a list of quaternions, such as [[1, 0, 0, 0], ...]; got {got}.").format(
+                            got=in_words(tree)))
     count = tree[1][0] if tree[0] in ("Array", "Matrix") else len(tree) - 1
     if not 1 <= count <= 16:
         raise Malformed(_("Expected a list of 1 to 16 quaternions, got {count} items.").format(count=count))
@@ -314,7 +318,8 @@ def check_kernel(answer):
         return Feedback.wrong(exercise, _("Your list repeats a quaternion."), _("List each solution once."))
     if signs != {1, -1}:
         return Feedback.wrong(exercise, _("Your list misses a solution."), mistake="minus-q")
-    return Feedback.correct_answer(exercise, _("1 and -1: the kernel of q ↦ R(q) is {±1}, so every rotation has exactly two quaternions."))
+    return Feedback.correct_answer(exercise, _("1 and -1: the kernel of q ↦ R(q) is {±1}, so every rotation has "
+                                               "exactly two quaternions."))
 
 
 def _conjugate_sides(q):
@@ -437,8 +442,9 @@ def check_linking(answer, seed=0):
     else:
         got = int(tree[1])
     if got == expected:
-        return Feedback.correct_answer(exercise, _("The linking number is {expected} (Gauss's integral gives {value:.4f}): any two Hopf fibres "
-          "are linked once.").format(expected=expected, value=value))
+        return Feedback.correct_answer(exercise, _("The linking number is {expected} (Gauss's integral gives "
+                                                   "{value:.4f}): any two Hopf fibres are linked once.").format(
+                                                     expected=expected, value=value))
     if got == -expected:
         return Feedback.wrong(exercise, _("The size is right, the sign is not."),
                               _("Orient both fibres by increasing t in qb.hopf_fiber(p, t) and use "

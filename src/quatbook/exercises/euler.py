@@ -280,7 +280,8 @@ def check_angles_from_matrix(answer):
 
     def failures(matrices):
         for m, value in zip(matrices, call_many(function, [(m,) for m in matrices])):
-            context = _("For M = {matrix}").format(matrix=np.array2string(m, precision=3, suppress_small=True, separator=', '))
+            context = _("For M = {matrix}").format(
+                          matrix=np.array2string(m, precision=3, suppress_small=True, separator=', '))
             angles = as_returned(value, (3,), _("three angles (α, β, γ)"), context)
             if not np.all(np.abs(angles) < 1e6):
                 return m, angles, np.full((3, 3), np.nan)
@@ -311,7 +312,8 @@ def check_angles_from_matrix(answer):
         return Feedback.wrong(exercise, _("Your function is right away from gimbal lock only."), mistake="gimbal-lock")
     return Feedback.correct_answer(
         exercise,
-        _("Your angles give back M for all {count} test matrices, gimbal lock included.").format(count=len(regular) + len(locked)),
+        _("Your angles give back M for all {count} test matrices, gimbal lock included.").format(
+            count=len(regular) + len(locked)),
     )
 
 
@@ -364,7 +366,8 @@ def check_matrix_fresh(answer, seed=0):
                               _("Multiply the factors in the printed order: the one of α first on the left."))
     wrong = [(i + 1, j + 1) for i in range(3) for j in range(3) if abs(got[i, j] - expected[i, j]) > HAND_TOL]
     i, j = wrong[0]
-    return Feedback.wrong(exercise, _("{count} of the 9 entries are wrong; the first is in row {i}, column {j}.").format(count=len(wrong), i=i, j=j),
+    return Feedback.wrong(exercise, _("{count} of the 9 entries are wrong; the first is in row {i}, column {j}.").format(
+                                        count=len(wrong), i=i, j=j),
                           _("Write each factor at its angle (cos and sin of a multiple of π/2 are 0 or "
                             "±1) and multiply them in the printed order."))
 

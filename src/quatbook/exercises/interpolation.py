@@ -132,7 +132,8 @@ def check_coefficients(answer):
     exercise = "ex-interpolation-coefficients"
     tree = describe(answer)
     if tree[0] not in ("Tuple", "List") or len(tree) != 3:
-        raise Malformed(_("Expected a pair (a, b) of sympy expressions in t and theta; got {got}.").format(got=in_words(tree)))
+        raise Malformed(_("Expected a pair (a, b) of sympy expressions in t and theta; got {got}.").format(
+                            got=in_words(tree)))
     t, theta = sp.symbols("t theta", real=True)
     names = {"t": t, "theta": theta}
     pair = []
@@ -238,7 +239,8 @@ def check_slerp_function(answer):
         results = call_many(function, [(p, q, float(t)) for t in TIMES])
         return np.array([
             as_returned(value, (4,), _("a quaternion (w, x, y, z)"),
-                        _("For p = {p}, q = {q}, t = {t:.1f}").format(p=p.round(4).tolist(), q=q.round(4).tolist(), t=t))
+                        _("For p = {p}, q = {q}, t = {t:.1f}").format(
+                            p=p.round(4).tolist(), q=q.round(4).tolist(), t=t))
             for t, value in zip(TIMES, results)
         ])
 
@@ -253,13 +255,15 @@ def check_slerp_function(answer):
             return Feedback.wrong(exercise, _("For {shown} your function follows another curve.").format(shown=shown), mistake=code)
         norms = np.linalg.norm(got, axis=1)
         if not np.allclose(norms, 1, atol=1e-6):
-            return Feedback.wrong(exercise, _("For {shown} the norms of your values range over [{min:.4g}, {max:.4g}].").format(shown=shown, min=norms.min(), max=norms.max()), mistake="non-unit")
+            return Feedback.wrong(exercise, _("For {shown} the norms of your values range over [{min:.4g}, "
+                                              "{max:.4g}].").format(shown=shown, min=norms.min(), max=norms.max()), mistake="non-unit")
         if not np.allclose(got[0], p, atol=1e-6):
             return Feedback.wrong(exercise, _("For {shown} your value at t = 0 is not p.").format(shown=shown),
                                   _("At t = 0 the interpolation must start at p."))
         end = q if p @ q >= 0 else -q
         if not np.allclose(got[-1], end, atol=1e-6):
-            return Feedback.wrong(exercise, _("For {shown} your value at t = 1 is not q (or -q on the short arc).").format(shown=shown),
+            return Feedback.wrong(exercise, _("For {shown} your value at t = 1 is not q (or -q on the short arc).").format(
+                                                shown=shown),
                                   _("At t = 1 the interpolation must arrive at q (or at -q, if you flipped it)."))
         return Feedback.wrong(
             exercise,
@@ -333,7 +337,8 @@ def _long_way_sides(q0, q1):
 
 LONG_WAY = WrongClaim(
     "ex-interpolation-long-way", (("q0", "unit quaternion"), ("q1", "unit quaternion")), _long_way_sides,
-    N_("q0 · q1 ≥ 0"), check=lambda q0, q1: _("q0 and q1 give the same rotation (q1 = ±q0), where sin θ = 0 or there is nothing to interpolate.") if _same_rotation(q0, q1) else None)
+    N_("q0 · q1 ≥ 0"), check=lambda q0, q1: _("q0 and q1 give the same rotation (q1 = ±q0), where sin θ = 0 or there "
+                                              "is nothing to interpolate.") if _same_rotation(q0, q1) else None)
 
 
 @checker("ex-interpolation-long-way")
@@ -448,7 +453,9 @@ def check_omega(answer, seed=0):
 
     got = as_vector(answer, what=_("an angular velocity (x, y, z)"), allow_pure_quaternion=False)
     if np.allclose(got, omega, atol=HAND_TOL):
-        return Feedback.correct_answer(exercise, _("ω = {omega}: q(t) turns about ω/|ω| at |ω| = {norm:.6g} rad per unit of t.").format(omega=np.round(omega, 6).tolist(), norm=np.linalg.norm(omega)))
+        return Feedback.correct_answer(exercise, _("ω = {omega}: q(t) turns about ω/|ω| at |ω| = {norm:.6g} rad per "
+                                                   "unit of t.").format(
+                                                     omega=np.round(omega, 6).tolist(), norm=np.linalg.norm(omega)))
     if np.allclose(got, omega / 2, atol=HAND_TOL):
         return Feedback.wrong(exercise, _("This is half of ω."),
                               _("q̇ = (log q1) q and q̇ = ½ ω q give ω = 2 log q1: the factor ½ is on "

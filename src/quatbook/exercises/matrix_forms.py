@@ -95,7 +95,8 @@ def check_complex_matrix(answer):
         m = as_array(answer, (2, 2), what=_("a complex 2×2 matrix"), allow_complex=True)
     except Malformed as error:
         if "(4, 4)" in str(error):
-            raise Malformed(_("{error} This exercise asks for the complex 2×2 form, not the real 4×4 one.").format(error=error)) from None
+            raise Malformed(_("{error} This exercise asks for the complex 2×2 form, not the real 4×4 one.").format(
+                                error=error)) from None
         raise
     expected = complex_matrix(Q)
     g, h = expected[0]
@@ -109,7 +110,8 @@ def check_complex_matrix(answer):
         ("inverse", expected.conj().T, _("This is the matrix of q̄ (the conjugate transpose).")),
         ("sign", expected.conj(), _("Every i has the wrong sign: the unit i is [[i, 0], [0, -i]].")),
         ("swapped", complex_matrix([1, 2, 4, 3]), _("You took h = z + y i; the lecture has h = y + z i.")),
-        ("swapped", np.array([[h, g], [-g.conjugate(), h.conjugate()]]), _("g and h are swapped: g = s + x i, h = y + z i.")),
+        ("swapped", np.array([[h, g], [-g.conjugate(), h.conjugate()]]), _("g and h are swapped: g = s + x i, h = y "
+                                                                           "+ z i.")),
     ]
     for code, variant, message in variants:
         if np.allclose(m, variant, atol=TOL):
@@ -176,7 +178,8 @@ def check_determinant(answer):
             how = _("numerically at 25 random q; sympy did not finish the proof in the time limit")
         return Feedback.correct_answer(
             exercise,
-            _("det = s² + x² + y² + z² = ‖q‖² (checked {how}). As det(AB) = det A det B, ‖pq‖² = ‖p‖² ‖q‖².").format(how=how),
+            _("det = s² + x² + y² + z² = ‖q‖² (checked {how}). As det(AB) = det A det B, ‖pq‖² = ‖p‖² ‖q‖².").format(
+                how=how),
         )
     if verdict == "close":
         return Feedback.wrong(exercise, _("This is close to the determinant, but not equal to it."), mistake="rounded")
@@ -256,7 +259,8 @@ def check_left_matrix(answer):
                 _("For q = {q} L(q) p differs from q p.").format(q=q.round(4).tolist()),
                 _("Column k of L(q) is the product q e_k with the units e_0 = 1, e_1 = i, e_2 = j, e_3 = k."),
             )
-    return Feedback.correct_answer(exercise, _("L(q) p = q p for every test quaternion: the columns are q·1, q·i, q·j, q·k."))
+    return Feedback.correct_answer(exercise, _("L(q) p = q p for every test quaternion: the columns are q·1, q·i, "
+                                               "q·j, q·k."))
 
 
 def _quaternion_env():
@@ -334,7 +338,8 @@ def check_right_matrix_fresh(answer, seed=0):
         return Feedback.wrong(exercise, _("This is the transpose of R(q)."), mistake="transpose")
     column = next(j for j in range(4) if not np.allclose(got[:, j], expected[:, j], atol=TOL))
     return Feedback.wrong(exercise, _("Column {column} is wrong.").format(column=column + 1),
-                          _("Column {column} is {unit}·q: the product of the basis quaternion and q.").format(column=column + 1, unit='1ijk'[column]))
+                          _("Column {column} is {unit}·q: the product of the basis quaternion and q.").format(
+                              column=column + 1, unit='1ijk'[column]))
 
 
 @checker("ex-matrix-forms-det-fresh")
@@ -361,7 +366,8 @@ def check_det_left_fresh(answer, seed=0):
                               _("L(q) is 4x4: L(q)ᵀL(q) = ‖q‖² I, so (det L(q))² = ‖q‖⁸."))
     if abs(got - np.sqrt(n2)) <= TOL * n2:
         return Feedback.wrong(exercise, _("This is ‖q‖."), _("L(q)ᵀL(q) = ‖q‖² I; take determinants of both sides."))
-    return Feedback.wrong(exercise, _("det L(q) is not {got:g}.").format(got=got), _("L(q)ᵀL(q) = ‖q‖² I, and det L(q) > 0 for q ≠ 0."))
+    return Feedback.wrong(exercise, _("det L(q) is not {got:g}.").format(got=got), _("L(q)ᵀL(q) = ‖q‖² I, and det "
+                                                                                     "L(q) > 0 for q ≠ 0."))
 
 
 LEFT_ORDER = WrongClaim("ex-matrix-forms-left-order", (("p", "quaternion"), ("q", "quaternion")),

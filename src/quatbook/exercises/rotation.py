@@ -118,7 +118,8 @@ def _rotate_verdict(exercise, v, rotor, vector):
     ROTOR, VECTOR = rotor, vector  # noqa: N806 - the names of the exercise's data
     expected = qb.rotate(ROTOR, VECTOR)
     if np.allclose(v, expected, atol=HAND_TOL):
-        return Feedback.correct_answer(exercise, _("q r q̄ = {rotated}.").format(rotated=np.round(expected, 6).tolist()))
+        return Feedback.correct_answer(exercise, _("q r q̄ = {rotated}.").format(
+                                                     rotated=np.round(expected, 6).tolist()))
     close = near_miss(v, expected, HAND_TOL, "xyz")
     if close:
         return Feedback.wrong(exercise, close, mistake="rounded")
@@ -141,7 +142,8 @@ def _rotate_verdict(exercise, v, rotor, vector):
     if not np.isclose(np.linalg.norm(v), np.linalg.norm(VECTOR), atol=HAND_TOL):
         return Feedback.wrong(
             exercise,
-            _("Your vector has length {norm:.4g}, but a rotation keeps the length {length:.4g} of r.").format(norm=np.linalg.norm(v), length=np.linalg.norm(VECTOR)),
+            _("Your vector has length {norm:.4g}, but a rotation keeps the length {length:.4g} of r.").format(
+                norm=np.linalg.norm(v), length=np.linalg.norm(VECTOR)),
             _("Recompute the two products q r and (q r) q̄ component by component."),
         )
     return Feedback.wrong(
@@ -182,7 +184,8 @@ def _axis_angle_verdict(exercise, answer, target):
     AXIS_ANGLE_Q = target  # noqa: N806
     tree = describe(answer)
     if tree[0] not in ("Tuple", "List") or len(tree) != 3:
-        raise Malformed(_("Expected a pair (axis, angle), for example ([1, 0, 0], np.pi / 2); got {got}.").format(got=in_words(tree)))
+        raise Malformed(_("Expected a pair (axis, angle), for example ([1, 0, 0], np.pi / 2); got {got}.").format(
+                            got=in_words(tree)))
     axis = as_array(Plain(tree[1]), (3,), what=_("an axis (x, y, z)"))
     angle = float(as_array(Plain(tree[2]), (), what=_("an angle in radians")))
     scale = np.max(np.abs(axis))
@@ -191,7 +194,8 @@ def _axis_angle_verdict(exercise, answer, target):
     axis = axis / scale  # any nonzero length is accepted: 1e-10 or 1e200 alike
     axis = axis / np.linalg.norm(axis)
     if abs(angle) > 1e6:
-        return Feedback.wrong(exercise, _("The angle {angle:g} is far too large to name a rotation precisely.").format(angle=angle),
+        return Feedback.wrong(exercise, _("The angle {angle:g} is far too large to name a rotation precisely.").format(
+                                            angle=angle),
                               _("Give an angle in radians, between -2π and 2π."))
     q = qb.from_axis_angle(axis, angle)
     if close_up_to_sign(q, AXIS_ANGLE_Q, HAND_TOL):
@@ -203,8 +207,9 @@ def _axis_angle_verdict(exercise, answer, target):
             part = (_("your angle {angle:.6g} is close to {exact}, but not within 0.001; type it with np.pi, "
               "not as a decimal").format(angle=angle, exact=exact_words(nearest)))
         else:
-            part = (_("your axis, normalized {axis}, is near the right direction but not exactly on it; type "
-              "its components exactly (whole numbers will do: any length is accepted)").format(axis=np.round(axis, 4).tolist()))
+            part = (_("your axis, normalized {axis}, is near the right direction but not exactly on it; type its "
+                      "components exactly (whole numbers will do: any length is accepted)").format(
+                        axis=np.round(axis, 4).tolist()))
         return Feedback.wrong(exercise, _("Close, but not exact: {part}.").format(part=part), mistake="rounded")
     if close_up_to_sign(qb.from_axis_angle(axis, 2 * angle), AXIS_ANGLE_Q, HAND_TOL):
         return Feedback.wrong(
