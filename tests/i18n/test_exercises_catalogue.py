@@ -280,3 +280,17 @@ def test_a_catalogue_out_of_step_with_the_source_is_rejected(tmp_path, monkeypat
     assert "exercises.po: no longer in the source (run package-update): 'A message the source no longer has.'" \
         in found
     assert any("not compiled from exercises.po" in line for line in found)
+
+
+def test_a_czech_word_answers_the_left_or_right_question(language):
+    """The Czech edition's students may answer in their words ("zleva", "násobení zprava")."""
+    from quatbook.exercises.matrix_forms import check_printed_matrix, printed_multiplication
+
+    czech = {"left": "zleva", "right": "zprava"}
+    other = {"left": "right", "right": "left"}[printed_multiplication()]
+    language("cs")
+    assert check_printed_matrix(czech[printed_multiplication()]).correct
+    assert check_printed_matrix("násobení " + czech[printed_multiplication()]).correct
+    assert check_printed_matrix(czech[other]).message == (
+        f"M_4 nepředstavuje násobení {czech[other]}.")
+    assert check_printed_matrix("nahoru").message.startswith('Očekáván řetězec "left" (zleva) nebo "right" (zprava)')

@@ -452,12 +452,20 @@ def check_printed_matrix(answer):
     True
     >>> check_printed_matrix("up").status
     'malformed'
+
+    The Czech edition's words are understood too: "zleva" (from the left) and "zprava" (from the right),
+    with or without "násobení".
+
+    >>> check_printed_matrix("násobení " + {"left": "zleva", "right": "zprava"}[printed_multiplication()]).correct
+    True
     """
     exercise = "ex-matrix-forms-left-matrix"
     tree = describe(answer)
-    if tree[0] != "String" or tree[1].strip().lower().removesuffix(" multiplication") not in ("left", "right"):
+    words = tree[1].strip().lower().removesuffix(" multiplication").removeprefix("násobení ") \
+        if tree[0] == "String" else ""
+    got = {"zleva": "left", "zprava": "right"}.get(words, words)
+    if got not in ("left", "right"):
         raise Malformed(_("Expected the string \"left\" or \"right\", got {got}.").format(got=in_words(tree)))
-    got = tree[1].strip().lower().removesuffix(" multiplication")
     expected = printed_multiplication()
     if got == expected:
         return Feedback.correct_answer(
