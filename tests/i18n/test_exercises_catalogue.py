@@ -294,3 +294,29 @@ def test_a_czech_word_answers_the_left_or_right_question(language):
     assert check_printed_matrix(czech[other]).message == (
         f"M_4 nepředstavuje násobení {czech[other]}.")
     assert check_printed_matrix("nahoru").message.startswith('Očekáván řetězec "left" (zleva) nebo "right" (zprava)')
+
+
+def test_a_changed_english_message_becomes_fuzzy(tmp_path, monkeypatch):
+    """How a changed English sentence flows to Czech: package-update puts an old translation beside the new
+    English, marked fuzzy, and the checks fail until a translator updates it and removes the flag."""
+    po = tmp_path / "exercises.po"
+    shutil.copy(PO, po)
+    old, new = "This is the componentwise product.", "This is the product component by component."
+    real_template = catalogues.package_template
+
+    def template(domain):
+        catalog = real_template(domain)
+        message = catalog[old]
+        del catalog[old]
+        catalog.add(new, locations=message.locations)
+        return catalog
+
+    monkeypatch.setattr(catalogues, "package_catalogue", lambda domain, language="cs": po)
+    monkeypatch.setattr(catalogues, "package_template", template)
+    monkeypatch.setattr(catalogues, "ROOT", tmp_path)
+    assert catalogues.package_update("exercises") == 0
+    catalog = _read(po)
+    # babel proposes the translation of the closest old English, for review; the old English is obsolete
+    assert catalog[new].fuzzy and catalog[new].string
+    assert old in catalog.obsolete
+    assert any("fuzzy" in line and new[:40] in line for line in catalogues.problems(po, fields_kept=True))
