@@ -40,7 +40,12 @@ LANGUAGES = ("cs",)
 MATH = re.compile(r"(?<!\\)\$\$.+?(?<!\\)\$\$|(?<!\\)\$.+?(?<!\\)\$", re.S)
 #: MyST roles whose target must stay the same: {prf:ref}`label`, {ref}`text <label>`, {cite}`key`, ...
 ROLE = re.compile(r"\{(prf:ref|ref|numref|eq|cite|cite:p|cite:t|doc|download|glue|glue:text|glue:md|"
-                  r"glue:math|py:func|py:class|py:mod|func|class|mod)\}`([^`]*)`")
+                  r"glue:math|py:func|py:class|py:mod|func|class|mod|meth|data|attr|exc|obj|math)\}`([^`]*)`")
+#: the same roles written the reStructuredText way, as the API reference's docstrings do (a page is MyST, so
+#: its translation writes them the MyST way: ``:func:`slerp` `` becomes ``{func}`slerp` ``)
+REST_ROLE = re.compile(r"(?<![\w`]):(?:py:)?(func|class|mod|meth|data|attr|exc|obj|math|ref|doc):`([^`]+)`")
+#: a line that MyST reads as the start of a list, a heading or a quote, not as text
+BLOCK_START = re.compile(r"^(\d+[.)](\s|$)|[-+*]\s|#{1,6}\s|>)")
 LINK = re.compile(r"\]\(([^)\s]+)\)")
 LITERAL = re.compile(r"(?<!`)``?(?!`)([^`]+?)``?(?!`)")
 
@@ -63,7 +68,10 @@ def markup(text: str) -> Counter:
     for piece in MATH.findall(text):
         keep["math", re.sub(r"\s+", " ", piece)] += 1
     without_math = MATH.sub(" ", text)
-    for role, content in ROLE.findall(without_math):
+    for role, content in ROLE.findall(without_math) + REST_ROLE.findall(without_math):
+        role = role.removeprefix("py:")
+        if role.startswith("glue"):
+            content = content.split("::")[-1]  # {glue:text}`key`, or `page.md::key` from a translation
         keep[role, _target(content) if role != "cite" else content.strip()] += 1
     for url in LINK.findall(without_math):
         keep["link", url] += 1
@@ -111,6 +119,10 @@ def problems(po: Path, fields_kept: bool = False) -> list[str]:
         if not czech:
             found.append(f"{where}:{line}: untranslated: {short!r}")
             continue
+        block = next((l for l in czech.splitlines() if BLOCK_START.match(l)), None)
+        if block is not None and not any(BLOCK_START.match(l) for l in english.splitlines()):
+            found.append(f"{where}:{line}: a line of the translation starts a list, heading or quote in MyST "
+                         f"(escape it, e.g. '16\\. října'): {block[:40]!r}")
         if message.fuzzy:
             found.append(f"{where}:{line}: fuzzy (the English changed; update the translation, then remove "
                          f"the fuzzy flag): {short!r}")

@@ -244,13 +244,24 @@ def _identical_entries(app, docname) -> set[str]:
     return cache[docname]
 
 
+def _sphinx_words() -> set[str]:
+    """What Sphinx and the extensions write in the edition's language themselves ("Parametry", "Vrací" of the
+    API reference's field lists): not English left untranslated."""
+    from sphinx.locale import translators
+
+    words = set()
+    for translator in translators.values():
+        words |= {text for text in getattr(translator, "_catalog", {}).values() if isinstance(text, str)}
+    return words
+
+
 def fail_on_untranslated(app, doctree, docname):
     """A warning for every node of a translated edition that its catalogue left in English."""
     if (app.config.language or "en") == "en" or not app.config.translation_progress_classes:
         return
     from sphinx.util.nodes import extract_messages
 
-    identical = _identical_entries(app, docname)
+    identical = _identical_entries(app, docname) | _sphinx_words()
     for node, message in extract_messages(doctree):
         if "untranslated" in node.get("classes", []) and message not in identical:
             short = message if len(message) < 70 else message[:67] + "..."

@@ -76,6 +76,7 @@ FAULTS = {
     "reference": ({"As in {prf:ref}`thm-rodrigues`.": "Jako ve {prf:ref}`thm-euler-rotation`."}, (),
                   "changes the formulas, references or links"),
     "link": ({"Read [the API](api.md).": "Čtěte [API](glossary.md)."}, (), "changes the formulas, references"),
+    "list": ({"16 October 1843": "16. října 1843"}, (), "starts a list"),
     "split formula": ({r"s_2\mathbf v_1)$ ({prf:ref}`prop-product-components`).":
                        r"s_2\mathbf v_1)$ ({prf:ref}`prop-product-components`)."}, (), "unpaired $"),
 }
