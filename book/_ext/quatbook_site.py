@@ -308,7 +308,7 @@ BUILD_WORDS = {
     "en": {"Version": "Version", "commit": "commit", "with local changes": "with local changes", "built": "built",
            "Index": "Index", "Changelog": "Changelog"},
     "cs": {"Version": "Verze", "commit": "commit", "with local changes": "s místními změnami", "built": "sestaveno",
-           "Index": "Rejstřík", "Changelog": "Seznam změn"},
+           "Index": "Rejstřík", "Changelog": "Přehled změn"},
 }
 
 

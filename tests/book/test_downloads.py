@@ -373,18 +373,24 @@ def test_every_download_runs_in_a_fresh_student_venv(site, student_site, served,
     env["PATH"] = f"{student_venv / 'bin'}{os.pathsep}{env.get('PATH', '')}"
     env["NUMBA_CACHE_DIR"] = str(tmp_path / "numba")
     jobs = {}
-    for name, directory in (("full", site), ("student", student_site)):
+    for name, directory, base in (("full", site, served["full"]), ("student", student_site, served["student"]),
+                                  ("czech", site / "cs", served["full"] + "cs/")):
         for page, raw in _notebooks(directory).items():
-            jobs[(name, page)] = _point_at(raw, served[name])
+            jobs[(name, page)] = _point_at(raw, base)
     started = time.monotonic()
     with ThreadPoolExecutor(max_workers=WORKERS) as pool:
         futures = {key: pool.submit(_run, notebook, specs, env, tmp_path / key[0] / key[1].replace("/", "-"))
                    for key, notebook in jobs.items()}
         times = {key: future.result() for key, future in futures.items()}
+    from quatbook.i18n import translator
+
+    unanswered = {"full": "Not answered yet", "student": "Not answered yet",
+                  "czech": translator("exercises", "cs")("Not answered yet")}  # the Czech notebooks speak Czech
+    assert unanswered["czech"] != unanswered["full"]
     for (name, page), notebook in jobs.items():
         for index, cell in enumerate(notebook.cells):
             if cell.cell_type == "code" and re.search(r"ex\.check_\w+\(answer\)", cell.source):
-                assert "Not answered yet" in _text(cell), (name, page, index, _text(cell))
+                assert unanswered[name] in _text(cell), (name, page, index, _text(cell))
                 assert "✔" not in _text(cell), (name, page, index)
     print(f"executed {len(times)} notebooks in {time.monotonic() - started:.0f} s ({WORKERS} at a time): "
           + ", ".join(f"{name}:{page.split('/')[-1]} {seconds:.0f}s" for (name, page), seconds in sorted(times.items())))
