@@ -37,6 +37,12 @@ SEED = 20261214
 os.environ["NUMBA_CACHE_DIR"] = str(Path(__file__).resolve().parents[1] / "_build" / "numba-cache"
                                     / os.environ.get("PYTEST_XDIST_WORKER", "main"))
 
+# The theorem ledger's checked claims (quatbook.proofs._core.run): the build's cache, shared by the workers, so
+# that each claim is checked once per source (by the build, or by the first process that needs it). A
+# claim a test builds otherwise is keyed by its own digest, so it is checked; `python -m quatbook verify`
+# never reads the cache.
+os.environ.setdefault("QUATBOOK_LEDGER_CACHE", str(Path(__file__).resolve().parents[1] / "_build" / ".ledger-cache"))
+
 #: tests that read the built site (``_build/html`` or ``QUATBOOK_SITE``) without being marked ``book`` or
 #: ``browser``: marked ``site`` here, so that ``make test-fast`` (``-m "not book and not browser and not site"``)
 #: leaves them to ``make test``, which builds the site first. Better: mark such a test ``book`` itself.

@@ -5,6 +5,7 @@ Usage (the Makefile calls this):
                                [--jupyterhub-url URL] [--binderhub-url URL] [--colab-url URL]
                                [--repo-url URL]
     python tools/build_book.py --page rotation --output /tmp/page-rotation
+    python tools/build_book.py --builder latex [--solutions hide] [--language cs]    (a PDF edition)
 
 ``--site-url`` is the address the site will be served from: each chapter's ``.ipynb`` download installs
 the package wheel the site ships from there (default: ``make serve``'s http://127.0.0.1:8000/). The
@@ -16,6 +17,14 @@ reported and the exit status is non-zero if there was any. ``--page`` builds a m
 chapter for writing it; there cross-references to other pages cannot resolve, so warnings are listed but
 do not fail the run.
 
+``--builder latex`` writes the book as LaTeX into ``<output>/latex`` (the student edition, ``--solutions hide``,
+into ``latex-student``: written from the same environment, its solutions left out as it is written) and
+compiles it with latexmk and XeLaTeX (``tools/latexpdf.py``) into ``<output>/pdf/quatbook-<language>.pdf``
+or ``quatbook-<language>-student.pdf``. It shares the HTML build's directory, so myst-nb's execution cache
+(``<output>/.jupyter_cache``): after ``make book`` no chapter is executed again. An HTML build links the
+PDFs it finds in ``<output>/pdf`` from the sidebar and copies them into the site (``book/_ext/quatbook_latex.py``):
+the lecturer's site both, the student's site (``--solutions hide``) only the student's.
+
 Sphinx reads (and so myst-nb executes) the chapters in ``--jobs`` processes at once (default: one per CPU
 this process may use); the pages are written by one process.
 """
@@ -24,12 +33,16 @@ from __future__ import annotations
 
 import argparse
 import hashlib
+import json
 import os
 import re
 import shutil
 import sys
 import tempfile
+import time
 from pathlib import Path
+
+from latexpdf import compile_pdf, pdf_name
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -169,8 +182,9 @@ def main(argv: list[str] | None = None) -> int:
     for service in ("jupyterhub", "binderhub", "colab"):
         parser.add_argument(f"--{service}-url", default="",
                             help=f"show a launch button for this {service} (off when empty)")
-    parser.add_argument("--builder", default="html", choices=["html", "gettext"],
-                        help="'gettext' writes the translation templates (.pot) of every page")
+    parser.add_argument("--builder", default="html", choices=["html", "gettext", "latex"],
+                        help="'gettext' writes the translation templates (.pot) of every page; 'latex' the PDF "
+                             "edition <output>/pdf/quatbook-<language>[-student].pdf")
     parser.add_argument("--language", default="en", choices=["en", "cs"],
                         help="'cs' builds the Czech edition from locale/cs into <output>/html/cs (its own "
                              "execution cache in <output>/cs; the notebooks run with QUATBOOK_LANGUAGE=cs)")
@@ -197,12 +211,17 @@ def main(argv: list[str] | None = None) -> int:
 
     from jupyter_book.sphinx import build_sphinx
 
+    start = time.perf_counter()
+
     declare_parallel_safe()
     merge_proof_domain()
     write_serially()
 
     overrides: dict[str, object] = {}
-    if args.solutions == "hide":
+    if args.solutions == "hide" and args.builder == "latex":
+        # the student's PDF is written from the lecturer's environment without the solutions (quatbook_latex)
+        overrides["quatbook_latex_solutions"] = "hide"
+    elif args.solutions == "hide":
         overrides["hide_solutions"] = True
     root = args.root.resolve()
     toc = root / "_toc.yml"
@@ -242,6 +261,19 @@ def main(argv: list[str] | None = None) -> int:
             overrides[name] = value
         overrides["translation_progress_classes"] = True  # quatbook_site fails the build on an untranslated one
         os.environ["QUATBOOK_LANGUAGE"] = args.language
+    # the PDF editions: an HTML build links (and copies into the site) those that are built; the student's site
+    # only the student's
+    pdfs = site / "pdf"
+    editions = ("show", "hide") if args.solutions == "show" else ("hide",)
+    overrides["quatbook_pdfs"] = [str(pdfs / pdf_name(args.language, e)) for e in editions
+                                  if (pdfs / pdf_name(args.language, e)).is_file()]
+    builder_dir = out / args.builder
+    doctreedir = out / ".doctrees-gettext" if args.builder == "gettext" else None
+    if args.builder == "latex" and args.solutions == "hide":
+        builder_dir = out / "latex-student"
+    # the theorem ledger's checked claims, shared by the kernels of both editions (quatbook.proofs._core.run):
+    # each claim is checked once per build directory and package source; CI's clean build checks them all
+    os.environ.setdefault("QUATBOOK_LEDGER_CACHE", str(site / ".ledger-cache"))
     # quaternionic's numba cache: one per build directory, so that two builds at once cannot corrupt it
     # (a corrupted cache segfaults the kernel of the "in practice" appendix).
     os.environ.setdefault("NUMBA_CACHE_DIR", str(out / ".numba_cache"))
@@ -256,7 +288,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         result = build_sphinx(
             root,
-            out / args.builder,
+            builder_dir,
             use_external_toc=True,
             noconfig=True,
             path_config=str(root / "_config.yml"),
@@ -265,7 +297,7 @@ def main(argv: list[str] | None = None) -> int:
             # the catalogues are extracted from every page read afresh (an environment pickled by an earlier
             # run would keep doctrees read before a change of the extensions), with doctrees of their own
             freshenv=args.builder == "gettext",
-            doctreedir=str(out / ".doctrees-gettext") if args.builder == "gettext" else None,
+            doctreedir=str(doctreedir) if doctreedir else None,
             warningiserror=strict,
             keep_going=True,
             jobs=args.jobs,
@@ -285,6 +317,25 @@ def main(argv: list[str] | None = None) -> int:
     if result:
         print("The book build failed: see the warnings and errors above.", file=sys.stderr)
         return int(result)
+    if args.builder == "latex":
+        return write_pdf(builder_dir, pdfs / pdf_name(args.language, args.solutions), time.perf_counter() - start)
+    return 0
+
+
+def write_pdf(latex_dir: Path, target: Path, sphinx_seconds: float) -> int:
+    """Compile the LaTeX in ``latex_dir`` (tools/latexpdf.py) and copy the PDF to ``target``."""
+    try:
+        pdf = compile_pdf(latex_dir)
+    except RuntimeError as error:
+        print(error, file=sys.stderr)
+        return 1
+    target.parent.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(pdf.path, target)
+    report = {"file": target.name, "pages": pdf.pages, "bytes": target.stat().st_size,
+              "sphinx_seconds": round(sphinx_seconds, 1), "latexmk_seconds": round(pdf.seconds, 1), "runs": pdf.runs}
+    target.with_suffix(".json").write_text(json.dumps(report, indent=1) + "\n", encoding="utf-8")
+    print(f"The PDF: {target} ({pdf.pages} pages, {report['bytes'] / 1e6:.1f} MB; Sphinx's LaTeX "
+          f"{sphinx_seconds:.0f} s, latexmk {pdf.seconds:.0f} s in {pdf.runs} XeLaTeX runs)")
     return 0
 
 

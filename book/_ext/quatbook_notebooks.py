@@ -54,6 +54,8 @@ from sphinx.util import logging
 from sphinx_proof import nodes as proof_nodes
 from sphinx_tojupyter.writers.translate_all import JupyterTranslator
 
+from quatbook.exercises.sphinxext import hint_summary  # "Hint 2" in the edition's language, as on the page
+
 logger = logging.getLogger(__name__)
 #: the names of theorems, proofs and solutions as sphinx-proof and sphinx-exercise translate them on the page
 _proof = get_translation("proof")
@@ -125,7 +127,8 @@ class NotebookTranslator(JupyterTranslator):
             raise nodes.SkipNode
         if node.get("quatbook_hint"):
             self.add_markdown_cell()
-            self.output.cells.append(rung_heading(f"Hint {node['quatbook_hint'][1]}", HINT_TAG))
+            self.output.cells.append(rung_heading(hint_summary(node["quatbook_hint"][1], self.builder.config),
+                                                  HINT_TAG))
             self.hint_starts.append(len(self.output.cells))
         super().visit_container(node)
 

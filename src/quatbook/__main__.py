@@ -48,6 +48,10 @@ def main(argv=None) -> int:
     v.add_argument("--sample", type=int, default=0,
                    help="with --mutants: keep every K-th mutant (deterministic), 0 = all")
     args = parser.parse_args(argv)
+    # verify checks every claim itself: a cache of checked claims (QUATBOOK_LEDGER_CACHE) is not consulted
+    import os
+
+    os.environ.pop("QUATBOOK_LEDGER_CACHE", None)
 
     try:
         import sympy  # noqa: F401

@@ -372,6 +372,8 @@ def test_every_download_runs_in_a_fresh_student_venv(site, student_site, served,
     env = {key: value for key, value in os.environ.items() if not key.startswith(("VIRTUAL_ENV", "PYTHONPATH"))}
     env["PATH"] = f"{student_venv / 'bin'}{os.pathsep}{env.get('PATH', '')}"
     env["NUMBA_CACHE_DIR"] = str(tmp_path / "numba")
+    # the ledger's claims checked by the build (the same package source): the notebooks run, not re-prove
+    env["QUATBOOK_LEDGER_CACHE"] = str(site.parent / ".ledger-cache")
     jobs = {}
     for name, directory, base in (("full", site, served["full"]), ("student", student_site, served["student"]),
                                   ("czech", site / "cs", served["full"] + "cs/")):

@@ -662,13 +662,88 @@ def build(label: str) -> Claim:
     return result
 
 
+#: the environment variable naming a folder where checked claims are kept (see :func:`run`)
+CACHE_VARIABLE = "QUATBOOK_LEDGER_CACHE"
+
+
+@functools.lru_cache(maxsize=1)
+def source_digest() -> str:
+    """A digest of what a check's result depends on: every module of quatbook, sympy's and Python's version.
+
+    >>> len(source_digest())
+    64
+    """
+    import hashlib
+    import platform
+    from pathlib import Path
+
+    import sympy
+
+    package = Path(__file__).resolve().parents[1]
+    digest = hashlib.sha256(f"sympy {sympy.__version__} python {platform.python_version()}".encode())
+    for path in sorted(package.rglob("*.py")):
+        digest.update(path.relative_to(package).as_posix().encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()
+
+
+def _cache_file(c: Claim):
+    """Where the check of the built claim ``c`` is kept, or None when no cache folder is set.
+
+    The file is named by the claim's label and a digest of the claim itself, so that a claim built otherwise
+    (a test's variant of a builder) is never answered by another's check.
+    """
+    import hashlib
+    import os
+    import pickle
+    from pathlib import Path
+
+    folder = os.environ.get(CACHE_VARIABLE, "").strip()
+    if not folder or not c.label.replace("-", "").isalnum():
+        return None
+    try:
+        claim_digest = hashlib.sha256(pickle.dumps(c)).hexdigest()[:20]
+    except Exception:  # noqa: BLE001 - a claim that does not pickle is checked, not cached
+        return None
+    return Path(folder) / source_digest() / f"{c.label}-{claim_digest}.pickle"
+
+
 @functools.lru_cache(maxsize=None)
 def run(label: str) -> ClaimResult:
-    """Build and check the claim ``label`` and its twin (cached)."""
+    """Build and check the claim ``label`` and its twin (cached).
+
+    The result is cached in the process, and on disk when ``QUATBOOK_LEDGER_CACHE`` names a folder: the book
+    build sets it to a folder of its build directory, so that the kernels of both editions check each claim
+    once per build and source (a clean build, as CI's, checks every claim). The key is the package's code,
+    sympy's version (:func:`source_digest`) and the built claim itself.
+    """
+    import os
+    import pickle
+    import tempfile
+
+    c = build(label)
+    cached = _cache_file(c)
+    if cached is not None and cached.is_file():
+        try:
+            with cached.open("rb") as handle:
+                result = pickle.load(handle)
+            if isinstance(result, ClaimResult) and result.claim.label == label:
+                return result
+        except Exception:  # noqa: BLE001 - an unreadable entry (a torn or foreign file): check again
+            pass
+    result = _check(c)
+    if cached is not None:
+        cached.parent.mkdir(parents=True, exist_ok=True)
+        with tempfile.NamedTemporaryFile(dir=cached.parent, delete=False, suffix=".tmp") as handle:
+            pickle.dump(result, handle)
+        os.replace(handle.name, cached)  # atomic: a reader sees the whole entry or none
+    return result
+
+
+def _check(c: Claim) -> ClaimResult:
     from quatbook.proofs._guards import check_structure
 
     start = time.perf_counter()
-    c = build(label)
     steps = [check_step(s) for s in c.steps]
     twin = [check_step(s) for s in c.twin.steps]
     structure = check_structure(c, steps, twin)
