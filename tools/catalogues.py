@@ -71,7 +71,9 @@ def markup(text: str) -> Counter:
     for role, content in ROLE.findall(without_math) + REST_ROLE.findall(without_math):
         role = role.removeprefix("py:")
         if role.startswith("glue"):
-            content = content.split("::")[-1]  # {glue:text}`key`, or `page.md::key` from a translation
+            # {glue:text}`key`, or `page.md::key:s` from a translation (a translated paragraph is parsed apart
+            # from its page, so it pastes the page's value by reference; `:s` is the format myst-nb then needs)
+            content = content.split("::")[-1].removesuffix(":s")
         keep[role, _target(content) if role != "cite" else content.strip()] += 1
     for url in LINK.findall(without_math):
         keep["link", url] += 1

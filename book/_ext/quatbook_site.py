@@ -251,7 +251,9 @@ def _sphinx_words() -> set[str]:
 
     words = set()
     for translator in translators.values():
-        words |= {text for text in getattr(translator, "_catalog", {}).values() if isinstance(text, str)}
+        while translator is not None:  # a catalogue and the ones it falls back to (Sphinx's, the project's)
+            words |= {text for text in getattr(translator, "_catalog", {}).values() if isinstance(text, str)}
+            translator = getattr(translator, "_fallback", None)
     return words
 
 
