@@ -34,11 +34,13 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 export JUPYTER_PLATFORM_DIRS := 1
 
 
-.PHONY: help book catalogues test test-fast serve lab bench lock page sysdeps renderdeps venv assets clean
+.PHONY: help book pdf pdfdeps test-pdf catalogues test test-fast serve lab bench lock page sysdeps renderdeps venv assets clean
 
 help:
 	@echo "make book     build the website into _build/html (executes every chapter)"
+	@echo "make pdf      the PDF editions into _build/pdf (lecturer's and student's, per language), linked from the site"
 	@echo "make test     every test: unit, property, doctests, ledger, strict build, browser"
+	@echo "make test-pdf   make pdf, then the PDFs' tests (tests/pdf)"
 	@echo "make test-fast   the unit, property and doctests, the ledger and the checkers (no build, no browser)"
 	@echo "make serve    serve _build/html on http://127.0.0.1:$(PORT)/"
 	@echo "make lab      open the chapters as notebooks in JupyterLab"
@@ -107,6 +109,43 @@ catalogues: $(VENV)/.installed-book assets renderdeps
 	$(BIN)/python tools/catalogues.py update
 	$(BIN)/python tools/catalogues.py check || true
 
+# The PDF editions, per language in LANGUAGES: the lecturer's (_build/pdf/quatbook-<lang>.pdf, with the
+# solutions) and the student's (quatbook-<lang>-student.pdf). Sphinx's LaTeX builder writes them from the
+# HTML build's directory, so from its execution cache (after `make book` nothing is executed again; on a fresh
+# clone the first build executes the chapters), and latexmk compiles them with XeLaTeX (tools/latexpdf.py;
+# book/_ext/quatbook_latex.py says why XeLaTeX). Then the site is built again (only written, nothing read or
+# executed) so that it links the PDFs from the sidebar and holds them in pdf/ (the student's site,
+# SOLUTIONS=hide, only the student's). CI= keeps `make book` from starting clean under CI, which would
+# delete the PDFs just built.
+pdf: $(VENV)/.installed-book assets renderdeps pdfdeps
+	for lang in $(LANGUAGES); do \
+	  for solutions in show hide; do \
+	    $(BIN)/python tools/build_book.py --builder latex --language $$lang --solutions $$solutions; \
+	  done; \
+	done
+	$(MAKE) --no-print-directory book CI=
+	@ls -l _build/pdf/*.pdf
+
+test-pdf: $(VENV)/.installed-test pdf
+	$(BIN)/python -m pytest -n 2 --dist loadgroup -m pdf tests/pdf
+
+# TeX Live from Debian for the PDF editions: XeLaTeX, latexmk, xindy (the index), Latin Modern and DejaVu,
+# the Czech hyphenation; poppler-utils for the PDFs' tests (pdftotext, pdftoppm, pdfimages).
+PDF_DEBS := texlive-xetex texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended \
+  texlive-lang-czechslovak latexmk xindy fonts-lmodern fonts-dejavu-core poppler-utils
+pdfdeps:
+	@if ! command -v xelatex >/dev/null 2>&1 || ! command -v latexmk >/dev/null 2>&1 \
+	    || ! command -v xindy >/dev/null 2>&1 || ! command -v pdftotext >/dev/null 2>&1 \
+	    || ! kpsewhich loadhyph-cs.tex >/dev/null 2>&1; then \
+	  if [ "$$(id -u)" = "0" ]; then \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+	      $(PDF_DEBS) >/dev/null; \
+	  else \
+	    echo "The PDF editions need TeX Live. Run:  sudo apt-get install -y --no-install-recommends $(PDF_DEBS)"; \
+	    exit 1; \
+	  fi; \
+	fi
+
 # VTK renders the scenes off-screen through EGL with Mesa's software rasteriser.
 renderdeps:
 	@if ! ldconfig -p | grep -q 'libEGL.so.1 '; then \
@@ -145,7 +184,7 @@ TEST_FAST_LEAVES = --ignore=tests/proofs/test_render_mystnb.py --ignore=tests/te
   --deselect tests/proofs/test_guards.py::test_every_sampled_tex_mutant_is_rejected_by_the_parse_back
 test-fast: $(VENV)/.installed-test
 	HYPOTHESIS_PROFILE=fast $(BIN)/python -m pytest -n 2 --dist loadgroup \
-	  -m "not book and not browser and not site and not exhaustive" $(TEST_FAST_LEAVES) tests src/quatbook
+	  -m "not book and not browser and not site and not exhaustive and not pdf" $(TEST_FAST_LEAVES) tests src/quatbook
 
 serve:
 	@test -f _build/html/index.html || { echo "No site yet: run 'make book' first."; exit 1; }

@@ -60,10 +60,21 @@ html:
   favicon: book/_static/favicon.svg  # the site's own icon: without one every browser asks /favicon.ico and gets a 404
   extra_footer: "Text CC BY-SA 4.0, code MIT. Every theorem in this book is checked by sympy on every build."
 
+# The PDF editions (make pdf: tools/build_book.py --builder latex, then latexmk). XeLaTeX, not pdfLaTeX: the
+# pages and their outputs hold characters that pdfLaTeX's font encodings do not (the checkers' marks, arrows,
+# Greek letters in code output) beside the Czech edition's; XeLaTeX takes them from OpenType fonts, and
+# polyglossia hyphenates Czech. The class, fonts and preamble: book/_ext/quatbook_latex.py, book/_latex/.
+latex:
+  latex_engine: xelatex
+  use_jupyterbook_latex: true   # its transforms: the parts "Chapters" and "Appendices", the code cells
+  latex_documents:
+    targetname: quatbook.tex
+
 sphinx:
   recursive_update: true
   local_extensions:
     quatbook_site: book/_ext
+    quatbook_latex: book/_ext    # the PDF editions (LaTeX builder only)
   config:
     # The full list, so that what Jupyter Book would add but cannot work offline stays out:
     # sphinx_thebe (loads Thebe from a CDN) and sphinx.ext.intersphinx.
@@ -85,12 +96,13 @@ sphinx:
       - sphinx.ext.autosummary
       - sphinx.ext.napoleon
       - quatbook_site
+      - quatbook_latex                 # the PDF editions
     html_static_path: ["book/_static"]
     templates_path: ["book/_templates"]
     html_sidebars:
       # sphinx-book-theme's sidebar, then a link to the index (genindex, built but in no toctree)
       "**": [navbar-logo.html, icon-links.html, search-button-field.html, sbt-sidebar-nav.html,
-             quatbook-sidebar-links.html]
+             quatbook-sidebar-links.html, quatbook-pdf-links.html]
     html_css_files: ["quatbook.css"]
     html_context:
       default_mode: light     # pydata-sphinx-theme logs a console error without it

@@ -1,0 +1,164 @@
+"""The PDF editions (``make pdf``): built, complete, numbered as the website, solutions only in the lecturer's.
+
+What each PDF must hold is read from the built website, not written here: every numbered box (theorem,
+proposition, lemma, definition, exercise ...) with its number and title, every figure's and every
+equation's number, every machine check of the theorem ledger by its title, every picture; the lecturer's
+PDF every solution (its title and its prose), the student's none of them. And no "??" (an undefined
+reference) or "[?]" (an undefined citation), a page count and size within the budget below.
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+from html import unescape
+from pathlib import Path
+
+import pytest
+from bs4 import BeautifulSoup
+
+from .conftest import languages, pdf_path, pdf_text, site_root, squeeze
+
+pytestmark = pytest.mark.pdf
+
+#: the budget of each PDF (the English lecturer's edition had 241 pages and 2.2 MB when it was set); the
+#: Czech edition's text is longer, the student's shorter
+MAX_PAGES = 330
+MAX_MEGABYTES = 6.0
+
+EDITIONS = [(language, solutions) for language in languages() for solutions in ("show", "hide")]
+EDITION_IDS = [f"{language}-{'lecturer' if solutions == 'show' else 'student'}" for language, solutions in EDITIONS]
+
+
+def chapter_pages(language: str) -> list[Path]:
+    pages = sorted((site_root(language) / "book").glob("*.html"))
+    if not pages:
+        pytest.fail(f"Expected the website's pages in {site_root(language) / 'book'}, got none: run make book.")
+    return pages
+
+
+def soup(path: Path) -> BeautifulSoup:
+    return BeautifulSoup(path.read_text(encoding="utf-8"), "html.parser")
+
+
+def numbered_titles(language: str) -> list[list[str]]:
+    """Every numbered box of the website: "Theorem 1.2 (Gimbal lock)", "Exercise 3.1 (Warm-up)", ... as the
+    pieces of its title between formulas (whose TeX the PDF shows typeset)."""
+    titles = []
+    for page in chapter_pages(language):
+        for title in soup(page).select("p.admonition-title"):
+            if title.find("span", class_="caption-number") is None:
+                continue
+            for math in title.select("span.math"):
+                math.replace_with("\x00")
+            titles.append([" ".join(piece.split()) for piece in title.get_text(" ").split("\x00")])
+    return titles
+
+
+def solutions(language: str) -> list[tuple[str, str]]:
+    """Every solution of the lecturer's website: (its title, the longest stretch of its prose)."""
+    found = []
+    for page in chapter_pages(language):
+        for box in soup(page).select("div.solution"):
+            title = " ".join(box.select_one("p.admonition-title").get_text(" ").split())
+            for math in box.select("span.math, div.math, div.cell, pre, code"):
+                math.replace_with("\n")
+            prose = max((piece for p in box.select("p:not(.admonition-title)")
+                         for piece in re.split(r"\n+", p.get_text())), key=lambda s: len(squeeze(s)), default="")
+            found.append((title, prose))
+    return found
+
+
+@pytest.mark.parametrize(("language", "solutions_shown"), EDITIONS, ids=EDITION_IDS)
+def test_the_pdf_is_built_within_its_budget(language, solutions_shown):
+    path = pdf_path(language, solutions_shown)
+    text = pdf_text(path)
+    pages = text.count("\f")
+    megabytes = path.stat().st_size / 1e6
+    assert 20 < pages <= MAX_PAGES, f"{path.name}: {pages} pages, expected more than 20 and at most {MAX_PAGES}"
+    assert megabytes <= MAX_MEGABYTES, f"{path.name}: {megabytes:.1f} MB, expected at most {MAX_MEGABYTES} MB"
+
+
+@pytest.mark.parametrize(("language", "solutions_shown"), EDITIONS, ids=EDITION_IDS)
+def test_no_undefined_reference_or_citation(language, solutions_shown):
+    text = pdf_text(pdf_path(language, solutions_shown))
+    for hole in ("??", "[?]"):
+        where = [m.start() for m in re.finditer(re.escape(hole), text)]
+        assert not where, (f"{hole!r} in {pdf_path(language, solutions_shown).name}: "
+                           + "; ".join(repr(text[max(0, i - 60):i + 20]) for i in where[:5]))
+
+
+@pytest.mark.parametrize(("language", "solutions_shown"), EDITIONS, ids=EDITION_IDS)
+def test_every_numbered_box_of_the_website_is_in_the_pdf_with_its_number(language, solutions_shown):
+    titles = numbered_titles(language)
+    assert len(titles) > 30, f"expected the website's theorems and exercises, got {titles}"
+    text = squeeze(pdf_text(pdf_path(language, solutions_shown)))
+    missing = [" … ".join(pieces) for pieces in titles if not all(squeeze(p) in text for p in pieces)]
+    assert not missing, f"not in {pdf_path(language, solutions_shown).name}: {missing}"
+
+
+@pytest.mark.parametrize(("language", "solutions_shown"), EDITIONS, ids=EDITION_IDS)
+def test_every_figure_and_equation_number_and_picture_is_in_the_pdf(language, solutions_shown):
+    figures, equations, pictures = [], [], 0
+    for page in chapter_pages(language):
+        html = soup(page)
+        figures += [" ".join(n.get_text().split()) for n in html.select("figcaption span.caption-number")]
+        equations += [n.get_text().strip(" #¶") for n in html.select("span.eqno")]
+        pictures += len(html.select("figure img, div.cell_output img"))
+    path = pdf_path(language, solutions_shown)
+    text = " ".join(pdf_text(path).split())
+    assert figures and equations
+    missing = [f for f in figures if f not in text] + [e for e in equations if e not in text]
+    assert not missing, f"not in {path.name}: {missing}"
+    if shutil.which("pdfimages"):
+        listed = subprocess.run(["pdfimages", "-list", str(path)], capture_output=True, text=True, check=True)
+        images = sum(1 for line in listed.stdout.splitlines()[2:] if line.split()[2:3] == ["image"])
+        assert images >= pictures, f"{path.name} holds {images} pictures, the website {pictures}"
+
+
+@pytest.mark.parametrize(("language", "solutions_shown"), EDITIONS, ids=EDITION_IDS)
+def test_every_machine_check_of_the_website_is_in_the_pdf(language, solutions_shown):
+    names = []
+    for page in chapter_pages(language):
+        names += [" ".join(n.get_text().split()) for n in soup(page).select(".quatbook-badge-name")]
+    assert names, "expected the theorem ledger's badges on the website"
+    text = squeeze(pdf_text(pdf_path(language, solutions_shown)))
+    missing = [name for name in names if squeeze(name) not in text]
+    assert not missing, f"machine checks not in {pdf_path(language, solutions_shown).name}: {missing}"
+
+
+@pytest.mark.parametrize("language", languages())
+def test_the_lecturers_pdf_has_every_solution_and_the_students_none(language):
+    found = solutions(language)
+    assert len(found) > 20, f"expected the website's solutions, got {len(found)}"
+    lecturer = squeeze(pdf_text(pdf_path(language, "show")))
+    student = squeeze(pdf_text(pdf_path(language, "hide")))
+    for title, prose in found:
+        assert squeeze(title) in lecturer, f"{title!r} not in the lecturer's PDF"
+        assert squeeze(title) not in student, f"{title!r} in the student's PDF"
+        if len(squeeze(prose)) >= 30:
+            assert squeeze(prose) in lecturer, f"the prose of {title!r} ({prose!r}) not in the lecturer's PDF"
+            assert squeeze(prose) not in student, f"the prose of {title!r} ({prose!r}) in the student's PDF"
+    # the solution cells: each calls its checker on `solution`; an answer cell has `answer`
+    assert "(solution).require()" in pdf_text(pdf_path(language, "show"))
+    assert "(solution)" not in pdf_text(pdf_path(language, "hide"))
+    assert "answer" in pdf_text(pdf_path(language, "hide"))
+
+
+@pytest.mark.parametrize("language", languages())
+def test_a_page_with_a_scene_renders_with_its_picture(language, tmp_path):
+    """Render the page of the first figure with pdftoppm: not blank, and its picture is not white either
+    (it was looked at when this test was written: the gimbal of Fig. 1.1, the caption below it)."""
+    from PIL import Image
+
+    path = pdf_path(language, "hide")
+    pages = pdf_text(path).split("\f")
+    first = next(i for i, page in enumerate(pages) if re.search(r"(Fig\.|Obr\.) 1\.1", page)) + 1
+    if shutil.which("pdftoppm") is None:
+        pytest.fail("Expected pdftoppm (poppler-utils), got none on PATH.")
+    subprocess.run(["pdftoppm", "-r", "50", "-png", "-f", str(first), "-l", str(first), str(path),
+                    str(tmp_path / "page")], check=True)
+    image = Image.open(next(tmp_path.glob("page*.png"))).convert("L")
+    dark = sum(1 for value in image.getdata() if value < 200) / (image.width * image.height)
+    assert dark > 0.05, f"page {first} of {path.name} is nearly blank ({dark:.1%} dark pixels)"
