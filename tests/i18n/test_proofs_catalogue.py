@@ -233,3 +233,21 @@ def test_a_changed_formula_or_field_is_rejected(tmp_path):
         bad = [m for m in read_po(handle) if m.id and isinstance(m.id, str)
                and sorted(MATH.findall(m.id)) != sorted(MATH.findall(m.string))]
     assert len(bad) == 1
+
+
+def test_a_formula_that_does_not_parse_is_explained_in_czech(czech):
+    """The notation's errors reach a student through the proof exercises ("Line 2 cannot be read: ...")."""
+    import sympy as sp
+
+    from quatbook.proofs.notation import NotationError, parse
+
+    env = {"x": sp.Symbol("x")}
+    with pytest.raises(NotationError, match=r"^neznámý symbol '\\mathbf y' na pozici 4 v 'x \+ \\mathbf y'; "
+                                            r"jména v prostředí tohoto vzorce jsou "):
+        parse(r"x + \mathbf y", env)
+    with pytest.raises(NotationError, match=r"^nelze sečíst: skalár a vektor na pozici"):
+        parse(r"x + \mathbf 0", env)
+    i18n.set_language("en")
+    with pytest.raises(NotationError, match=r"^unknown symbol '\\mathbf y' at position 4 of 'x \+ \\mathbf y'; "
+                                            r"the names of this formula's environment are "):
+        parse(r"x + \mathbf y", env)

@@ -53,6 +53,7 @@ from typing import Any, Callable
 import sympy as sp
 
 from quatbook.proofs import symbolic as Q
+from quatbook.proofs._text import N_, _
 
 __all__ = ["NotationError", "Fn", "quaternion_fn", "Relation", "parse", "parse_relations", "parse_statement",
            "default_env", "RELATIONS"]
@@ -165,11 +166,16 @@ def _as_q(v: _V) -> _V:
         return _V("q", Q.pure(v.val))
     if v.kind == "s":
         return _V("q", sp.Matrix([v.val, 0, 0, 0]))
-    raise ValueError(f"expected a quaternion, got a {_KIND[v.kind]}")
+    raise ValueError(_("expected a quaternion, got a {kind}").format(kind=_kind(v.kind)))
 
 
-_KIND = {"s": "scalar", "v": "vector", "q": "quaternion", "m": "matrix", "fn": "function",
-         "pm": "±-pair", "set": "set"}
+_KIND = {"s": N_("scalar"), "v": N_("vector"), "q": N_("quaternion"), "m": N_("matrix"), "fn": N_("function"),
+         "pm": N_("±-pair"), "set": N_("set")}
+
+
+def _kind(k: str) -> str:
+    """The name of a kind of value (:data:`_KIND`) in the language in use (for an error message)."""
+    return _(_KIND[k])
 
 
 def _pm(op):
@@ -187,11 +193,11 @@ def _pm(op):
 def _add(a: _V, b: _V) -> _V:
     if a.kind == b.kind and a.kind in "svqm":
         if a.kind == "m" and a.val.shape != b.val.shape:
-            raise ValueError(f"cannot add matrices of shapes {a.val.shape} and {b.val.shape}")
+            raise ValueError(_("cannot add matrices of shapes {a} and {b}").format(a=a.val.shape, b=b.val.shape))
         return _V(a.kind, a.val + b.val)
     if {a.kind, b.kind} <= {"s", "v", "q"} and "q" in (a.kind, b.kind):
         return _V("q", _as_q(a).val + _as_q(b).val)
-    raise ValueError(f"cannot add a {_KIND[a.kind]} and a {_KIND[b.kind]}")
+    raise ValueError(_("cannot add a {a} and a {b}").format(a=_kind(a.kind), b=_kind(b.kind)))
 
 
 def _neg(a: _V) -> _V:
@@ -199,7 +205,7 @@ def _neg(a: _V) -> _V:
         return _V("pm", tuple(_neg(x) for x in a.val))
     if a.kind in "svqm":
         return _V(a.kind, -a.val)
-    raise ValueError(f"cannot negate a {_KIND[a.kind]}")
+    raise ValueError(_("cannot negate a {kind}").format(kind=_kind(a.kind)))
 
 
 @_pm
@@ -213,7 +219,8 @@ def _mul(a: _V, b: _V) -> _V:
         return _V("q", Q.qmul(_as_q(a).val, _as_q(b).val))
     if a.kind == "m" and b.kind in "mv":
         if a.val.shape[1] != b.val.shape[0]:
-            raise ValueError(f"cannot multiply matrices of shapes {a.val.shape} and {b.val.shape}")
+            raise ValueError(_("cannot multiply matrices of shapes {a} and {b}").format(a=a.val.shape,
+                                                                                        b=b.val.shape))
         return _wrap(a.val * b.val)
     if a.kind == "v" and b.kind == "m":
         return _wrap(a.val * b.val)
@@ -222,8 +229,14 @@ def _mul(a: _V, b: _V) -> _V:
     return _bad("multiply", a, b)
 
 
+#: what a product cannot do, each a whole message (the words around the two kinds differ in Czech)
+_BAD = {"multiply": N_("cannot multiply a {a} and a {b}"), "divide": N_("cannot divide a {a} and a {b}"),
+        "take the cross product of": N_("cannot take the cross product of a {a} and a {b}"),
+        "take the dot product of": N_("cannot take the dot product of a {a} and a {b}")}
+
+
 def _bad(what, a, b):
-    raise ValueError(f"cannot {what} a {_KIND[a.kind]} and a {_KIND[b.kind]}")
+    raise ValueError(_(_BAD[what]).format(a=_kind(a.kind), b=_kind(b.kind)))
 
 
 @_pm
@@ -256,7 +269,7 @@ def _conj(a: _V) -> _V:
         return _V("s", sp.conjugate(a.val))
     if a.kind == "m":
         return _V("m", a.val.conjugate())
-    raise ValueError(f"cannot conjugate a {_KIND[a.kind]}")
+    raise ValueError(_("cannot conjugate a {kind}").format(kind=_kind(a.kind)))
 
 
 def _norm(a: _V) -> _V:
@@ -264,30 +277,30 @@ def _norm(a: _V) -> _V:
         return _V("s", sp.sqrt(sp.expand(Q.dot(a.val, a.val))))
     if a.kind == "s":
         return _V("s", sp.Abs(a.val))
-    raise ValueError(f"cannot take the norm of a {_KIND[a.kind]}")
+    raise ValueError(_("cannot take the norm of a {kind}").format(kind=_kind(a.kind)))
 
 
 def _power(a: _V, e) -> _V:
     if isinstance(e, str):  # transpose
         if a.kind in "mv":
             return _wrap(a.val.T)
-        raise ValueError(f"cannot transpose a {_KIND[a.kind]}")
+        raise ValueError(_("cannot transpose a {kind}").format(kind=_kind(a.kind)))
     if a.kind == "s":
         return _V("s", a.val ** e)
     if not (isinstance(e, sp.Integer) or (isinstance(e, sp.Basic) and e.is_Integer)):
-        raise ValueError(f"expected an integer power of a {_KIND[a.kind]}, got {e}")
+        raise ValueError(_("expected an integer power of a {kind}, got {power}").format(kind=_kind(a.kind), power=e))
     n = int(e)
     if a.kind == "q":
         base = Q.qinv(a.val) if n < 0 else a.val
         out = sp.Matrix([1, 0, 0, 0])
-        for _ in range(abs(n)):
+        for _k in range(abs(n)):
             out = Q.qmul(out, base)
         return _V("q", out)
     if a.kind == "m":
         return _V("m", a.val ** n)
     if a.kind == "v" and n == 2:
         return _V("q", Q.qmul(Q.pure(a.val), Q.pure(a.val)))
-    raise ValueError(f"cannot raise a {_KIND[a.kind]} to the power {e}")
+    raise ValueError(_("cannot raise a {kind} to the power {power}").format(kind=_kind(a.kind), power=e))
 
 
 def _from_tuple(items) -> _V:
@@ -298,8 +311,8 @@ def _from_tuple(items) -> _V:
         return _V("v", sp.Matrix([x.val for x in items]))
     if kinds == ["s"] * 4:
         return _V("q", sp.Matrix([x.val for x in items]))
-    raise ValueError("expected a pair (scalar, vector) or a tuple of 3 or 4 scalars, got ("
-                     + ", ".join(_KIND[k] for k in kinds) + ")")
+    raise ValueError(_("expected a pair (scalar, vector) or a tuple of 3 or 4 scalars, got ({kinds})").format(
+        kinds=", ".join(_kind(k) for k in kinds)))
 
 
 def _unwrap(v: _V):
@@ -307,7 +320,7 @@ def _unwrap(v: _V):
         return v.val
     if v.kind == "fn" and v.val.bare is not None:
         return v.val.bare
-    raise ValueError(f"a {_KIND[v.kind]} is not a value")
+    raise ValueError(_("a {kind} is not a value").format(kind=_kind(v.kind)))
 
 
 def quaternion_fn(f, bare=None) -> Fn:
@@ -374,14 +387,16 @@ class _Parser:
 
     def error(self, msg, pos=None, hint=""):
         pos = self.pos() if pos is None else pos
-        raise NotationError(f"{msg} at position {pos} of '{self.tex}'{hint}")
+        raise NotationError(_("{message} at position {pos} of '{tex}'{hint}").format(message=msg, pos=pos,
+                                                                                    tex=self.tex, hint=hint))
 
     def take(self, expected=None):
         t = self.peek()
         if t is None:
-            self.error(f"expected {expected!r}, got the end" if expected else "unexpected end")
+            self.error(_("expected {expected!r}, got the end").format(expected=expected) if expected
+                       else _("unexpected end"))
         if expected is not None and t != expected:
-            self.error(f"expected {expected!r}, got {t!r}")
+            self.error(_("expected {expected!r}, got {got!r}").format(expected=expected, got=t))
         self.i += 1
         return t
 
@@ -471,9 +486,9 @@ class _Parser:
     def product(self):
         self.skip_noise()
         if self.peek() == r"\text":
-            self.error("prose (\\text) inside a formula")
+            self.error(_("prose (\\text) inside a formula"))
         if self.at_stop():
-            self.error(f"expected a formula, got {self.peek() or 'the end'!r}")
+            self.error(_("expected a formula, got {got!r}").format(got=self.peek() or _("the end")))
         at = self.pos()
         value = self.postfix()
         while True:
@@ -511,12 +526,12 @@ class _Parser:
         inner = self.tex[self.toks[start].pos:self.toks[self.i - 1].pos]
         sub = _Parser(inner, {})
         sub.env = self.env
-        values, ops, _ = sub.relation_chain()
+        values, ops, _ideal = sub.relation_chain()
         if sub.peek() is not None or ops != ["="]:
-            self.error("expected x = a after \\big|_", at)
+            self.error(_("expected x = a after \\big|_"), at)
         old, new = _unwrap(values[0]), _unwrap(values[1])
         if not isinstance(old, sp.Symbol):
-            self.error("expected a symbol left of = after \\big|_", at)
+            self.error(_("expected a symbol left of = after \\big|_"), at)
         v = _unwrap(value)
         return _wrap(v.xreplace({old: new}))
 
@@ -544,7 +559,7 @@ class _Parser:
         else:
             v = self.single()
         if v.kind != "s":
-            self.error(f"expected a scalar exponent, got a {_KIND[v.kind]}")
+            self.error(_("expected a scalar exponent, got a {kind}").format(kind=_kind(v.kind)))
         return v.val
 
     def single(self):
@@ -572,7 +587,7 @@ class _Parser:
         t = self.peek()
         at = self.pos()
         if t is None:
-            self.error("unexpected end")
+            self.error(_("unexpected end"))
         if t.isdigit():
             return self.number()
         if t == "(":
@@ -593,7 +608,7 @@ class _Parser:
             if v.kind == "q" and all(sp.expand(e) == 0 for e in v.val[1:]):
                 v = _V("s", sp.expand(v.val[0]))  # a real quaternion, as in sqrt(q q̄)
             if v.kind != "s":
-                self.error(f"expected a scalar under the root, got a {_KIND[v.kind]}", at)
+                self.error(_("expected a scalar under the root, got a {kind}").format(kind=_kind(v.kind)), at)
             return _V("s", sp.sqrt(v.val))
         if t in (r"\bar", r"\overline"):
             self.take()
@@ -621,7 +636,7 @@ class _Parser:
                 out = _mul(out, v)
             return out
         if t == r"\text":
-            self.error("prose (\\text) inside a formula")
+            self.error(_("prose (\\text) inside a formula"))
         return self.name_atom()
 
     def apply(self, f, v, at):
@@ -648,7 +663,7 @@ class _Parser:
         if t is not None and (t.isalpha() or t in GREEK or t in (r"\pi", r"\det", r"\ell")):
             self.take()
             return t
-        self.error(f"unknown symbol {t!r}", at)
+        self.error(_("unknown symbol {symbol!r}").format(symbol=t), at)
 
     def subscripted(self, name, at):
         """``name``, its primes and its subscript: the key of the environment."""
@@ -669,8 +684,8 @@ class _Parser:
         key = _normalise_name(name)
         if key not in self.env:
             known = sorted(_display(k) for k in self.env if not k.startswith("\\operatorname"))
-            self.error(f"unknown symbol '{_display(key)}'", at,
-                       hint="; the names of this formula's environment are " + ", ".join(known))
+            self.error(_("unknown symbol '{symbol}'").format(symbol=_display(key)), at,
+                       hint=_("; the names of this formula's environment are {names}").format(names=", ".join(known)))
         return _wrap(self.env[key])
 
     def maybe_call(self, v, at):
@@ -687,7 +702,7 @@ class _Parser:
         try:
             return _wrap(v.val.f(*[_unwrap(a) for a in args]))
         except (TypeError, ValueError, sp.ShapeError, AttributeError) as e:
-            self.error(f"cannot apply the function: {e}", at)
+            self.error(_("cannot apply the function: {error}").format(error=e), at)
 
     def fn_argument(self):
         """The argument of ``\\sin t\\theta``, ``\\det J^{\\mathsf T}J``: a first factor, then
@@ -714,7 +729,7 @@ class _Parser:
         self.skip_noise()
         arg = self.fn_argument()
         if arg.kind != "s":
-            self.error(f"expected a scalar argument, got a {_KIND[arg.kind]}", at)
+            self.error(_("expected a scalar argument, got a {kind}").format(kind=_kind(arg.kind)), at)
         out = f(arg.val)
         return _V("s", out if power is None else out ** power)
 
@@ -740,7 +755,7 @@ class _Parser:
                 return _wrap(self.env[key](_unwrap(x)))
             tv = self.lookup(var, at)
             if tv.kind != "s" or not isinstance(tv.val, sp.Symbol):
-                self.error(f"cannot differentiate with respect to {var!r}", at)
+                self.error(_("cannot differentiate with respect to {var!r}").format(var=var), at)
             return _wrap(sp.diff(_unwrap(x), tv.val))
         self.i = save
         n = self.single()
@@ -784,7 +799,7 @@ class _Parser:
         if raw:
             return items
         if open_ == "[":
-            self.error("an interval is not a value", at)
+            self.error(_("an interval is not a value"), at)
         if len(items) == 1:
             return items[0]
         try:
@@ -797,12 +812,12 @@ class _Parser:
         self.take(r"\begin")
         env = "".join(self.group_tokens())
         if env not in ("pmatrix", "bmatrix"):
-            self.error(f"unknown environment {env!r}", at)
+            self.error(_("unknown environment {env!r}").format(env=env), at)
         rows, row = [], []
         while True:
             v = self.expr()
             if v.kind != "s":
-                self.error(f"expected a scalar matrix entry, got a {_KIND[v.kind]}", at)
+                self.error(_("expected a scalar matrix entry, got a {kind}").format(kind=_kind(v.kind)), at)
             row.append(v.val)
             self.skip_noise()
             t = self.take()
@@ -814,11 +829,11 @@ class _Parser:
                 continue
             if t == r"\end":
                 if "".join(self.group_tokens()) != env:
-                    self.error(f"expected \\end{{{env}}}", at)
+                    self.error(_("expected \\end{{{env}}}").format(env=env), at)
                 break
-            self.error(f"unexpected {t!r} in a matrix")
+            self.error(_("unexpected {token!r} in a matrix").format(token=t))
         if len({len(r) for r in rows}) != 1:
-            self.error("matrix rows of different lengths", at)
+            self.error(_("matrix rows of different lengths"), at)
         return _V("m", sp.Matrix(rows))
 
     def set_value(self):
@@ -1254,7 +1269,7 @@ def check_relation(rel: Relation) -> str | None:
         if not any(h.free_symbols & set(syms) for h in rel.hypotheses):
             return "no premise constrains the left side: nothing to check"
         for alt in rel.rhs:
-            _, alt = _align(rel.lhs, alt)
+            _lhs, alt = _align(rel.lhs, alt)
             values = list(alt) if _as_matrix(alt) is not None else [alt]
             sub = dict(zip(syms, values))
             others = tuple(h for h in rel.hypotheses if not (h.free_symbols & set(syms)))
@@ -1369,7 +1384,7 @@ def parse_back(claim) -> list:
                     problems.append(f"{claim.label}, {what} {k}, {side}: {why}")
             if step.latex is not None:
                 try:
-                    values, ops, _ = parse_relations(step.latex, e)
+                    values, ops, _ideal = parse_relations(step.latex, e)
                     if not ops:
                         raise NotationError(f"expected a relation in '{step.latex}'")
                     for v, obj in ((values[0], step.lhs), (values[-1], step.rhs)):
@@ -1628,7 +1643,7 @@ def book_formula_problems(tex: str, claim) -> list:
         formulas = parse_statement(_book_tex(tex), env, lenient=True)
     except NotationError as err:
         return [f"{claim.label}: the formula '{tex}' does not parse: {err}"]
-    for _, values, ops, ftex, _ in formulas:
+    for _role, values, ops, ftex, _where in formulas:
         for a, op, b in zip(values, ops, values[1:]):
             if op == r"\in":
                 continue
@@ -2213,7 +2228,7 @@ def display_problems(tex: str, claim) -> list:
     except NotationError:
         pass
     problems = []
-    for _, values, ops, ftex, _ in formulas:
+    for _role, values, ops, ftex, _where in formulas:
         for a, op, b in zip(values, ops, values[1:]):
             if op != "=" or isinstance(a, (tuple, str)) or isinstance(b, (tuple, str)):
                 continue
