@@ -46,6 +46,13 @@ in ONE figure with the caption and the label), a mime bundle of
 * ``image/png`` (chosen by LaTeX/PDF builders): the same PNG.
 * ``text/plain``: the alt text.
 
+In another language than English (:mod:`quatbook.i18n`: the Czech edition's kernels run with
+``QUATBOOK_LANGUAGE=cs``) every text of a scene is translated (domain ``"scenes"``, see
+:mod:`quatbook.scenes._text`) and its files carry the language: ``<name>.cs.png``,
+``<name>.cs.scene.json.gz``, ``<name>.cs.states.json.gz`` and the player page ``player.cs.html``, beside the
+English ones, so that neither edition shows the other's labels. ``python -m quatbook.scenes`` writes the
+files of the language in use.
+
 The animation ``animation-slerp-vs-euler`` is a looping GIF (``<img alt>``)
 with a PNG still for print; it has no interactive view.
 
