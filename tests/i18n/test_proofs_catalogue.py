@@ -251,3 +251,16 @@ def test_a_formula_that_does_not_parse_is_explained_in_czech(czech):
     with pytest.raises(NotationError, match=r"^unknown symbol '\\mathbf y' at position 4 of 'x \+ \\mathbf y'; "
                                             r"the names of this formula's environment are "):
         parse(r"x + \mathbf y", env)
+
+
+def test_a_residual_in_words_is_translated_after_the_ledgers_disk_cache(czech):
+    """The ledger keeps checked claims on disk (pickled, shared by both editions): a residual in words
+    (a Message) comes back with its template and fields, so each edition shows it in its own language."""
+    import pickle
+
+    from quatbook.proofs._text import N_
+
+    residual = Message(N_("no single relation rewrites {lhs} into {rhs}"), lhs="jjk", rhs="k")
+    back = pickle.loads(pickle.dumps(residual))
+    assert back == residual == "no single relation rewrites jjk into k"
+    assert tr(back) == "žádný jednotlivý vztah nepřepíše jjk na k"
