@@ -259,7 +259,9 @@ def main(argv: list[str] | None = None) -> int:
         overrides["language"] = args.language
         for name, value in EDITION_TEXT[args.language].items():
             overrides[name] = value
-        overrides["translation_progress_classes"] = True  # quatbook_site fails the build on an untranslated one
+        # each text the catalogues leave in English gets the class "untranslated", and quatbook_site fails the
+        # build on it ("translated" would also be styled: Sphinx's basic.css tints such text green)
+        overrides["translation_progress_classes"] = "untranslated"
         os.environ["QUATBOOK_LANGUAGE"] = args.language
     # the PDF editions: an HTML build links (and copies into the site) those that are built; the student's site
     # only the student's

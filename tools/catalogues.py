@@ -121,8 +121,11 @@ def problems(po: Path, fields_kept: bool = False) -> list[str]:
         if not czech:
             found.append(f"{where}:{line}: untranslated: {short!r}")
             continue
+        # (an English title "1. Scalar first" comes from a heading, and its translation is parsed as a
+        # paragraph, so a numbered line always needs its escape)
         block = next((l for l in czech.splitlines() if BLOCK_START.match(l)), None)
-        if block is not None and not any(BLOCK_START.match(l) for l in english.splitlines()):
+        if block is not None and (re.match(r"\d+[.)]", block)
+                                  or not any(BLOCK_START.match(l) for l in english.splitlines())):
             found.append(f"{where}:{line}: a line of the translation starts a list, heading or quote in MyST "
                          f"(escape it, e.g. '16\\. října'): {block[:40]!r}")
         if message.fuzzy:

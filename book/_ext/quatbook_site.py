@@ -41,6 +41,7 @@ from pathlib import Path
 
 from quatbook_notebooks import is_notebook
 from docutils import nodes
+from sphinx import addnodes
 from sphinx.search import SearchLanguage, languages as search_languages
 from sphinx.transforms import SphinxTransform
 from sphinx.util import logging
@@ -126,12 +127,14 @@ def extract_exercise_titles(app, doctree, docname):
     paragraph carrying the title (never rendered: the gettext builder writes only catalogues) restores it."""
     if app.builder.name != "gettext":
         return
+    carried = []
     for node in doctree.findall(lambda n: isinstance(n, nodes.Element) and "quatbook_title" in n.attributes):
-        text, source, line = node["quatbook_title"]
+        carried.append((node, *node["quatbook_title"]))
+    for holder, text, source, line in carried:
         carrier = nodes.paragraph(text, text)
         carrier.source, carrier.line = source, line
         carrier.uid = ""  # the catalogue skips a node without one (as Sphinx does for its toctrees' captions)
-        node += carrier
+        holder += carrier
 
 
 class OutputsAreNotTranslated(SphinxTransform):
@@ -141,10 +144,23 @@ class OutputsAreNotTranslated(SphinxTransform):
     default_priority = 10
 
     def apply(self, **kwargs):
-        for container in self.document.findall(nodes.container):
+        for container in list(self.document.findall(nodes.container)):
             if container.get("nb_element") == "cell_code_output" or "cell_output" in container["classes"]:
                 for node in container.findall(nodes.TextElement):
                     node["translatable"] = False
+                if self.app.builder.name == "gettext":
+                    self._carry_alt_texts(container)
+
+    def _carry_alt_texts(self, container):
+        """An image's alt text given in the cell's metadata (myst-nb's ``image: alt:``) is the book's text, to
+        be translated (the Locale transform translates an image's alt when the catalogue has it); but for the
+        gettext builder myst-nb keeps a cell's plain-text output instead of its image, so the alt would be
+        lost with it: a paragraph beside the output carries it into the catalogue (gettext builds only)."""
+        for image in container.findall(nodes.image):
+            if image.get("alt"):
+                carrier = nodes.paragraph(image["alt"], image["alt"])
+                carrier.source, carrier.line = image.source or self.document["source"], image.line or 1
+                container.parent.insert(container.parent.index(container) + 1, carrier)
 
 
 #: the editions: the English one at the site's root, each other one in a folder named by its language
@@ -226,6 +242,36 @@ def write_edition_chooser(app, exception):
     root = app.config.root_doc
     page = CHOOSER.format(title=escape(app.config.html_title or app.config.project), title_cs=TITLE_CS, root=root)
     Path(app.outdir, "index.html").write_text(page, encoding="utf-8")
+
+
+def _catalogue(app, docname) -> dict[str, str]:
+    """The translated entries of ``docname``'s catalogue in the edition being built: {English: translation}."""
+    cache = app.env.__dict__.setdefault("_quatbook_catalogues", {})
+    if docname not in cache:
+        from babel.messages.pofile import read_po
+
+        entries = {}
+        for locale_dir in app.config.locale_dirs:
+            po = Path(app.srcdir, locale_dir, app.config.language, "LC_MESSAGES", f"{docname}.po")
+            if po.is_file():
+                with po.open("rb") as handle:
+                    entries |= {m.id: m.string for m in read_po(handle) if m.id and m.string and not m.fuzzy}
+        cache[docname] = entries
+    return cache[docname]
+
+
+def translate_toc_captions(app, doctree):
+    """The captions of the table of contents ("Chapters", "Appendices") in the edition's language:
+    sphinx-external-toc inserts the toctrees after Sphinx's Locale transform has run, so they come out in
+    English. Before the environment collects them (priority 400 < 500), each caption is looked up in its
+    page's catalogue, where the gettext builder put it."""
+    if (app.config.language or "en") == "en":
+        return
+    entries = _catalogue(app, app.env.docname)
+    for toctree in doctree.findall(addnodes.toctree):
+        caption = toctree.get("caption")
+        if caption and entries.get(caption):
+            toctree["caption"] = entries[caption]
 
 
 def _identical_entries(app, docname) -> set[str]:
@@ -389,6 +435,7 @@ def setup(app):
     app.add_transform(OutputsAreNotTranslated)
     app.add_transform(ExerciseTitlesAreTranslated)
     app.connect("doctree-resolved", extract_exercise_titles)
+    app.connect("doctree-read", translate_toc_captions, priority=400)
     app.connect("html-page-context", add_language_switch)
     app.connect("doctree-resolved", fail_on_untranslated)
     app.connect("build-finished", stamp_build)

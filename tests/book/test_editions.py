@@ -195,8 +195,8 @@ def test_the_czech_pages_are_czech(site):
     czech = list(_pages(site / "cs", skip=()))
     assert len(czech) == len(list(_pages(site))) - 1, "the Czech edition lacks pages of the English one"  # (-1: root)
     not_czech = [page.name for page, text in czech if '<html lang="cs"' not in text]
-    untranslated = [page.name for page, text in czech if re.search(r'class="[^"]*\buntranslated\b', text)]
-    assert not_czech == [] and untranslated == [], (not_czech, untranslated)
+    assert not_czech == [], not_czech
+    # (a text left in English fails the Czech build itself: test_a_changed_english_sentence_fails_the_czech_build)
     rotation = (site / "cs" / "book" / "rotation.html").read_text(encoding="utf-8")
     assert "Věta" in rotation and "Cvičení" in rotation
 
