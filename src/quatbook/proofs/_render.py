@@ -904,7 +904,8 @@ def render_claim(result: ClaimResult) -> LedgerDisplay:
     c = result.claim
     kind = claim_kind(c)
     head = [
-        r"&" + _text(_("Machine check: {title} ({kind})").format(title=tr(c.title), kind=kind_name(kind)))
+        # a title may hold inline TeX ($\mathbf e_x$): _prose_tex typesets it, _text would print it raw
+        r"&" + _prose_tex(_("Machine check: {title} ({kind})").format(title=tr(c.title), kind=kind_name(kind)))
         + r" &&",
         r"&" + _statement_tex(c) + r" &&",
     ]
@@ -920,7 +921,7 @@ def render_claim(result: ClaimResult) -> LedgerDisplay:
 
 def render_twin(result: ClaimResult) -> LedgerDisplay:
     c, t = result.claim, result.claim.twin
-    rows = [r"&" + _text(_("Negative twin of: {title}").format(title=tr(c.title))) + r"\ "
+    rows = [r"&" + _prose_tex(_("Negative twin of: {title}").format(title=tr(c.title))) + r"\ "
             + _prose_tex(tr(t.description)) + r" &&"]
     rows += _step_rows(result.twin_steps)
     bad = result.twin_failure()
