@@ -23,6 +23,8 @@ with latexmk and XeLaTeX. What this extension changes in Sphinx's and sphinx-jup
 - The student's PDF (``quatbook_latex_solutions = "hide"``: ``build_book.py --builder latex --solutions hide``)
   leaves every solution out when the LaTeX is written, from the same environment as the lecturer's: sphinx-
   exercise's ``hide_solutions`` acts when the pages are read, so it would read (and check) every page again.
+- Proofs are set as in a printed book (the first word in italics, a square at the end), not as a box; a
+  cell's picture (a 3D scene's PNG, the static image of an explorable) is printed at 72 % of the line.
 - The appendices are unnumbered chapters, as on the website (their propositions are "Proposition 1" there).
 - sphinx-proof's LaTeX boxes: the label is the one the references point at (sphinx-proof finds the page by
   comparing its title with the section's names, which fails for a title with an apostrophe, "Hamilton's
@@ -321,6 +323,51 @@ class LedgerTables(SphinxPostTransform):
                                         format="latex"))
 
 
+# ------------------------------------------------------------------ proofs and pictures
+
+
+class PlainProofs(SphinxPostTransform):
+    """sphinx-proof's proofs as a printed book has them: the text, its first word ("Proof." or the edition's
+    own) in italics, closed by a square; not the box of a generic admonition, which in LaTeX takes the proof's
+    first paragraph for its title (an empty title bar above the proof, whose first paragraph loses its
+    paragraph start)."""
+
+    default_priority = 750  # before LedgerTables: a check in a proof is then in no box, and may break pages
+    formats = ("latex",)
+
+    def run(self, **kwargs) -> None:
+        for node in list(self.document.findall(nodes.admonition)):
+            if "proof" not in node["classes"] or any(isinstance(c, nodes.title) for c in node.children):
+                continue
+            first = next(iter(node.findall(nodes.paragraph)), None)
+            if first is not None and first.children and isinstance(first[0], nodes.Text):
+                match = re.match(r"(\w+\.)\s*", first[0].astext())
+                if match:
+                    rest = first[0].astext()[match.end():]
+                    first.replace(first[0], nodes.emphasis("", match[1]))
+                    first.insert(1, nodes.Text(" " + rest))
+            proof = nodes.container(classes=["quatbook-proof"])
+            proof.extend(node.children)
+            node.replace_self(proof)
+
+
+#: how wide a picture of a cell's output is printed, of the text's width (a scene is rendered 4:3)
+PICTURE_WIDTH = "72%"
+
+
+class PictureWidth(SphinxPostTransform):
+    """A cell's picture (a scene's PNG, a plot) at :data:`PICTURE_WIDTH` of the line, not at its pixel size
+    (a 960-pixel scene fills the text's width, a figure alone on a page)."""
+
+    default_priority = 760
+    formats = ("latex",)
+
+    def run(self, **kwargs) -> None:
+        for image in self.document.findall(nodes.image):
+            if not any(k in image for k in ("width", "height", "scale")):
+                image["width"] = PICTURE_WIDTH
+
+
 # ------------------------------------------------------------------ the student's edition
 
 
@@ -499,6 +546,8 @@ def setup(app):
     app.add_config_value("quatbook_latex_solutions", "show", "")
     app.connect("config-inited", check_solutions_setting)
     app.add_post_transform(RemoveSolutions)
+    app.add_post_transform(PlainProofs)
+    app.add_post_transform(PictureWidth)
     app.connect("html-page-context", add_pdf_links)
     app.connect("build-finished", copy_pdfs)
     app.connect("env-updated", set_document_title)
