@@ -309,7 +309,8 @@ def fail_on_untranslated(app, doctree, docname):
         return
     from sphinx.util.nodes import extract_messages
 
-    identical = _identical_entries(app, docname) | _sphinx_words()
+    # a text that is already a translation (an image's alt text, which Sphinx translates without marking it)
+    identical = _identical_entries(app, docname) | _sphinx_words() | set(_catalogue(app, docname).values())
     for node, message in extract_messages(doctree):
         if "untranslated" in node.get("classes", []) and message not in identical:
             short = message if len(message) < 70 else message[:67] + "..."
