@@ -104,10 +104,14 @@ book: $(VENV)/.installed-book assets renderdeps
 	@echo "Serve it with 'make serve' and open http://127.0.0.1:$(PORT)/ (the 3D scenes need http)."
 
 # The Czech edition's catalogues: the English messages extracted by Sphinx's gettext builder and merged into
-# locale/cs/LC_MESSAGES/*.po by sphinx-intl; a changed English paragraph becomes a fuzzy entry to translate.
+# locale/cs/LC_MESSAGES/*.po by sphinx-intl, and the package's own messages (the checkers, the ledger, the
+# scenes) into src/quatbook/locale/cs/LC_MESSAGES/<domain>.po; a changed English text becomes a fuzzy entry
+# to translate (then `tools/catalogues.py package-compile DOMAIN` writes the package's .mo).
 catalogues: $(VENV)/.installed-book assets renderdeps
 	$(BIN)/python tools/catalogues.py update
+	for domain in exercises proofs scenes; do $(BIN)/python tools/catalogues.py package-update $$domain; done
 	$(BIN)/python tools/catalogues.py check || true
+	for domain in exercises proofs scenes; do $(BIN)/python tools/catalogues.py package-check $$domain || true; done
 
 # The PDF editions, per language in LANGUAGES: the lecturer's (_build/pdf/quatbook-<lang>.pdf, with the
 # solutions) and the student's (quatbook-<lang>-student.pdf). Sphinx's LaTeX builder writes them from the
