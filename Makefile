@@ -39,7 +39,7 @@ export JUPYTER_PLATFORM_DIRS := 1
 help:
 	@echo "make book     build the website into _build/html (executes every chapter)"
 	@echo "make pdf      the PDF editions into _build/pdf (lecturer's and student's, per language), linked from the site"
-	@echo "make test     every test: unit, property, doctests, ledger, strict build, browser"
+	@echo "make test     every test: unit, property, doctests, ledger, strict build, browser, the PDFs"
 	@echo "make test-pdf   make pdf, then the PDFs' tests (tests/pdf)"
 	@echo "make test-fast   the unit, property and doctests, the ledger and the checkers (no build, no browser)"
 	@echo "make serve    serve _build/html on http://127.0.0.1:$(PORT)/"
@@ -171,8 +171,11 @@ sysdeps:
 
 # The tests run in two processes (pytest-xdist, one per core); the tests of one page, one fixture build or
 # one chapter's scenes stay in one process (--dist loadgroup), so that each is loaded or built once.
-test: $(VENV)/.installed-test assets sysdeps
+# `make test` builds the PDF editions too (make pdf, after the site: nothing is executed again) and runs their
+# tests (tests/pdf) with the others: about 1.5 minutes per language on this 2-core machine.
+test: $(VENV)/.installed-test assets sysdeps pdfdeps
 	$(MAKE) --no-print-directory book
+	$(MAKE) --no-print-directory pdf CI=
 	$(BIN)/python -m pytest -n 2 --dist loadgroup
 
 # The edit-test loop: unit, property and doctests, the ledger and the checkers; no book build, no browser.

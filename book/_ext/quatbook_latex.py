@@ -71,13 +71,24 @@ FONTPKG = r"""
 """
 
 
+#: the table of contents' title, per language
+CONTENTS = {"en": "Contents", "cs": "Obsah"}
+
+
 def configure_latex(app, config) -> None:
     """``config-inited``, after sphinx-jupyterbook-latex's: the class, the preamble, the fonts."""
     config.latex_theme = "manual"
     config.latex_engine = "xelatex"
     elements = dict(config.latex_elements)
     preamble = _JB_PREAMBLE.sub("\n", elements.get("preamble", ""))
-    elements["preamble"] = preamble + "\n\\usepackage{quatbook}\n"
+    # the table of contents is "Contents" (Sphinx names it after the first toctree's caption, "Chapters",
+    # above the parts "Chapters" and "Appendices")
+    language = {"cs": "czech"}.get(config.language or "en", "english")
+    contents = CONTENTS.get(config.language or "en", CONTENTS["en"])
+    elements["preamble"] = (preamble + "\n\\usepackage{quatbook}\n"
+                            + f"\\addto\\captions{language}{{\\renewcommand{{\\contentsname}}{{{contents}}}}}\n")
+    # after the contents, the introduction's pages have no chapter to name in their footers
+    elements.setdefault("tableofcontents", "\\sphinxtableofcontents\n\\markboth{}{}")
     elements.setdefault("papersize", "a4paper")
     elements.setdefault("pointsize", "11pt")
     elements.setdefault("fontpkg", FONTPKG)
