@@ -126,7 +126,8 @@ def test_a_changed_english_sentence_fails_the_czech_build(tmp_path):
 
     run = _run([ROOT / "tools" / "build_book.py", "--root", book, "--language", "cs", "--output", out])
     output = run.stdout + run.stderr
-    reported = [line for line in output.splitlines() if "not translated into 'cs'" in line]
+    # (Sphinx repeats each warning in its summary at the end)
+    reported = sorted({line for line in output.splitlines() if "not translated into 'cs'" in line})
     assert run.returncode != 0, output[-3000:]
     assert len(reported) == 1 and "chapter.md" in reported[0] and new[:40] in reported[0], reported or output[-3000:]
     assert "Česky: " in (out / "cs" / "html" / "book" / "chapter.html").read_text(encoding="utf-8")
