@@ -379,6 +379,34 @@ class PictureWidth(SphinxPostTransform):
                 image["width"] = PICTURE_WIDTH
 
 
+# ------------------------------------------------------------------ the parts' titles
+
+
+class PartTitles(SphinxPostTransform):
+    """The parts' titles ("Chapters", "Appendices") in the edition's language.
+
+    sphinx-jupyterbook-latex names each part after the caption it copied from the root page's toctree when
+    the page was read, before ``quatbook_site`` translated the captions (``doctree-read``); here the copies
+    are set to the root page's (translated) captions, in order, before it makes the parts (priority 700).
+    """
+
+    default_priority = 690
+    formats = ("latex",)
+
+    def run(self, **kwargs) -> None:
+        from sphinx import addnodes
+
+        root = self.app.config.root_doc
+        if self.app.project.path2doc(self.document.get("source", "")) != root:
+            return
+        captions = [t.get("caption") for t in self.env.get_doctree(root).findall(addnodes.toctree)]
+        wrappers = [n for n in self.document.findall(nodes.compound)
+                    if "toctree-wrapper" in n.get("classes", []) and n.get("docname") == root]
+        for wrapper, caption in zip(wrappers, captions):
+            if caption:
+                wrapper["caption"] = caption
+
+
 # ------------------------------------------------------------------ the student's edition
 
 
@@ -467,7 +495,8 @@ def depart_enumerable_box(self, node) -> None:
     ids = node.attributes.get("ids", [""])
     numbers = self.builder.env.toc_fignumbers.get(_proof_docname(self, node), {})
     number = ".".join(map(str, numbers.get(countertype, {}).get(ids[0] if ids else "", ())))
-    self.body.insert(_title_index(self), f"{_(realtype.title())} {number}")
+    # a trailing space (TeX keeps one of two): a translated title may lose the space before its "("
+    self.body.insert(_title_index(self), f"{_(realtype.title())} {number} ")
     depart_latex_admonition(self)
 
 
@@ -558,6 +587,7 @@ def setup(app):
     app.connect("config-inited", check_solutions_setting)
     app.add_post_transform(RemoveSolutions)
     app.add_post_transform(PlainProofs)
+    app.add_post_transform(PartTitles)
     app.add_post_transform(PictureWidth)
     app.connect("html-page-context", add_pdf_links)
     app.connect("build-finished", copy_pdfs)

@@ -42,6 +42,14 @@ def soup(path: Path) -> BeautifulSoup:
     return BeautifulSoup(path.read_text(encoding="utf-8"), "html.parser")
 
 
+def text_pieces(element) -> list[str]:
+    """The text of an element of the website between its formulas (whose TeX the PDF shows typeset)."""
+    for math in element.select("span.math"):
+        math.replace_with("\x00")
+    text = re.sub(r"\\\(.*?\\\)", "\x00", element.get_text(" "))
+    return [" ".join(piece.split()) for piece in text.split("\x00") if piece.strip()]
+
+
 def numbered_titles(language: str) -> list[list[str]]:
     """Every numbered box of the website: "Theorem 1.2 (Gimbal lock)", "Exercise 3.1 (Warm-up)", ... as the
     pieces of its title between formulas (whose TeX the PDF shows typeset)."""
@@ -50,9 +58,7 @@ def numbered_titles(language: str) -> list[list[str]]:
         for title in soup(page).select("p.admonition-title"):
             if title.find("span", class_="caption-number") is None:
                 continue
-            for math in title.select("span.math"):
-                math.replace_with("\x00")
-            titles.append([" ".join(piece.split()) for piece in title.get_text(" ").split("\x00")])
+            titles.append(text_pieces(title))
     return titles
 
 
@@ -121,10 +127,10 @@ def test_every_figure_and_equation_number_and_picture_is_in_the_pdf(language, so
 def test_every_machine_check_of_the_website_is_in_the_pdf(language, solutions_shown):
     names = []
     for page in chapter_pages(language):
-        names += [" ".join(n.get_text().split()) for n in soup(page).select(".quatbook-badge-name")]
+        names += [text_pieces(n) for n in soup(page).select(".quatbook-badge-name")]
     assert names, "expected the theorem ledger's badges on the website"
     text = squeeze(pdf_text(pdf_path(language, solutions_shown)))
-    missing = [name for name in names if squeeze(name) not in text]
+    missing = [" … ".join(pieces) for pieces in names if not all(squeeze(p) in text for p in pieces)]
     assert not missing, f"machine checks not in {pdf_path(language, solutions_shown).name}: {missing}"
 
 
