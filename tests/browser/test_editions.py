@@ -34,11 +34,18 @@ def test_the_root_page_leads_to_each_edition(fresh_page):
 
 
 def _results(page, query):
+    """The titles of the search page's results for ``query``, once Sphinx has listed them all (it adds them
+    one by one, then writes its summary; the list is taken when it has stopped growing)."""
     page.goto(page.url.split("search.html")[0] + f"search.html?q={query}")
-    page.wait_for_function("() => !!document.querySelector('#search-results p.search-summary, "
-                           "#search-results h2') && !document.querySelector('#search-progress:not(:empty)')"
-                           " || document.querySelectorAll('#search-results li').length > 0", timeout=30_000)
-    page.wait_for_timeout(300)
+    page.wait_for_selector("#search-results p.search-summary", state="attached", timeout=30_000)
+    count, stable_since = -1, 0
+    for tick in range(600):
+        now = page.locator("#search-results li").count()
+        if now != count:
+            count, stable_since = now, tick
+        elif tick - stable_since >= 25:  # 2.5 s without a new result
+            break
+        page.wait_for_timeout(100)
     return page.locator("#search-results li a").all_inner_texts()
 
 

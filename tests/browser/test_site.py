@@ -104,7 +104,8 @@ def _parse(path: Path) -> _LinkParser:
 
 def test_internal_links_and_anchors_resolve(site_dir):
     SITE = site_dir
-    parsed = {p: _parse(p) for p in SITE.rglob("*.html") if not p.relative_to(SITE).as_posix().startswith("_static/")}
+    parsed = {p: _parse(p) for p in SITE.rglob("*.html")
+              if not p.relative_to(SITE).as_posix().startswith(("_static/", "cs/_static/"))}  # (the theme's templates)
     problems = []
     for page, parser in parsed.items():
         for link in parser.links:
