@@ -25,6 +25,8 @@ with latexmk and XeLaTeX. What this extension changes in Sphinx's and sphinx-jup
   exercise's ``hide_solutions`` acts when the pages are read, so it would read (and check) every page again.
 - Proofs are set as in a printed book (the first word in italics, a square at the end), not as a box; a
   cell's picture (a 3D scene's PNG, the static image of an explorable) is printed at 72 % of the line.
+- One bibliography, at the end (Sphinx gathers the references there, and left the bibliography page's
+  chapter behind, empty).
 - The appendices are unnumbered chapters, as on the website (their propositions are "Proposition 1" there).
 - sphinx-proof's LaTeX boxes: the label is the one the references point at (sphinx-proof finds the page by
   comparing its title with the section's names, which fails for a title with an apostrophe, "Hamilton's
@@ -407,6 +409,38 @@ class PartTitles(SphinxPostTransform):
                 wrapper["caption"] = caption
 
 
+class OneBibliography(SphinxPostTransform):
+    """One bibliography, at the end: Sphinx's LaTeX builder gathers the references there (its
+    BibliographyTransform, priority 750), and the bibliography page's chapter was left behind with its heading
+    only. That chapter is dropped; its labels (``{ref}`bibliography``` from the pages) move to the references."""
+
+    default_priority = 760
+    formats = ("latex",)
+
+    def run(self, **kwargs) -> None:
+        from sphinx import addnodes
+        from sphinx.builders.latex.nodes import thebibliography
+
+        bibliographies = list(self.document.findall(thebibliography))
+        if not bibliographies:
+            return
+        for start in list(self.document.findall(addnodes.start_of_file)):
+            docname = start.get("docname", "")
+            if docname not in self.env.all_docs:
+                continue
+            sections = [c for c in start.children if isinstance(c, nodes.section)]
+            if len(sections) != 1 or any(not isinstance(c, nodes.title) and c.astext().strip()
+                                         for c in sections[0].children):
+                continue  # a page with more than a heading
+            original = self.env.get_doctree(docname)
+            if not any(type(n).__name__ == "bibliography" for n in original.findall(nodes.Element)):
+                continue
+            labels = [f"{docname}::doc"] + [f"{docname}:{i}" for i in sections[0]["ids"]]
+            raw = "".join(rf"\phantomsection\label{{\detokenize{{{label}}}}}" for label in labels)
+            bibliographies[0].insert(0, nodes.raw("", raw + "\n", format="latex"))
+            start.parent.remove(start)
+
+
 # ------------------------------------------------------------------ the student's edition
 
 
@@ -532,8 +566,8 @@ def set_document_title(app, env) -> None:
 
 #: the links' words, per language: the lecturer's edition (solutions shown) and the student's
 PDF_LABELS = {
-    "en": {"heading": "PDF", "show": "with solutions", "hide": "for students", "pages": "pages"},
-    "cs": {"heading": "PDF", "show": "s řešeními", "hide": "pro studenty", "pages": "stran"},
+    "en": {"heading": "The book as PDF", "show": "with solutions", "hide": "for students"},
+    "cs": {"heading": "Kniha v PDF", "show": "s řešeními", "hide": "pro studenty"},
 }
 
 
@@ -588,6 +622,7 @@ def setup(app):
     app.add_post_transform(RemoveSolutions)
     app.add_post_transform(PlainProofs)
     app.add_post_transform(PartTitles)
+    app.add_post_transform(OneBibliography)
     app.add_post_transform(PictureWidth)
     app.connect("html-page-context", add_pdf_links)
     app.connect("build-finished", copy_pdfs)

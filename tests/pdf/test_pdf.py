@@ -168,3 +168,18 @@ def test_a_page_with_a_scene_renders_with_its_picture(language, tmp_path):
     image = Image.open(next(tmp_path.glob("page*.png"))).convert("L")
     dark = sum(1 for value in image.getdata() if value < 200) / (image.width * image.height)
     assert dark > 0.05, f"page {first} of {path.name} is nearly blank ({dark:.1%} dark pixels)"
+
+
+@pytest.mark.parametrize("language", languages())
+def test_every_page_of_the_site_links_both_pdfs_which_it_holds(language):
+    """The lecturer's site (make book after make pdf) links its edition's two PDFs from every chapter's
+    sidebar, and holds them in its pdf/ folder, the same files as _build/pdf."""
+    for page in chapter_pages(language):
+        links = {a["href"] for a in soup(page).select("nav.quatbook-pdf-links a[href]")}
+        expected = {f"../pdf/{pdf_path(language, s).name}" for s in ("show", "hide")}
+        assert links == expected, f"{page}: links {sorted(links)}, expected {sorted(expected)}"
+    for solutions_shown in ("show", "hide"):
+        held = site_root(language) / "pdf" / pdf_path(language, solutions_shown).name
+        assert held.is_file(), f"expected the site to hold {held}, got no file"
+        assert held.read_bytes() == pdf_path(language, solutions_shown).read_bytes(), f"{held} is not the built PDF"
+
