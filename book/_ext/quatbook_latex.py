@@ -589,6 +589,13 @@ def pdf_links(pdfs, language: str = "en") -> list[dict[str, str]]:
     return links
 
 
+def stamp_pdfs(app, config) -> None:
+    """``config-inited``: the linked PDFs' sizes as a setting of the HTML build, so that a PDF rebuilt with
+    another size (same path) has every page written again with its new size."""
+    config.quatbook_pdf_stamp = ";".join(f"{Path(p).name}:{Path(p).stat().st_size}"
+                                         for p in config.quatbook_pdfs if Path(p).is_file())
+
+
 def add_pdf_links(app, pagename, templatename, context, doctree) -> None:
     language = app.config.language or "en"
     context["quatbook_pdf_heading"] = PDF_LABELS.get(language, PDF_LABELS["en"])["heading"]
@@ -616,6 +623,8 @@ def copy_pdfs(app, exception) -> None:
 
 def setup(app):
     app.add_config_value("quatbook_pdfs", [], "html")
+    app.add_config_value("quatbook_pdf_stamp", "", "html")
+    app.connect("config-inited", stamp_pdfs)
     # not "env": the student's PDF is written from the lecturer's environment, nothing is read again
     app.add_config_value("quatbook_latex_solutions", "show", "")
     app.connect("config-inited", check_solutions_setting)
