@@ -50,12 +50,17 @@ def text_pieces(element) -> list[str]:
     return [" ".join(piece.split()) for piece in text.split("\x00") if piece.strip()]
 
 
-def numbered_titles(language: str) -> list[list[str]]:
+def shown(elements, solutions_shown: str) -> list:
+    """The elements an edition prints: the student's leaves out what is inside a solution."""
+    return [e for e in elements if solutions_shown == "show" or e.find_parent("div", class_="solution") is None]
+
+
+def numbered_titles(language: str, solutions_shown: str = "show") -> list[list[str]]:
     """Every numbered box of the website: "Theorem 1.2 (Gimbal lock)", "Exercise 3.1 (Warm-up)", ... as the
     pieces of its title between formulas (whose TeX the PDF shows typeset)."""
     titles = []
     for page in chapter_pages(language):
-        for title in soup(page).select("p.admonition-title"):
+        for title in shown(soup(page).select("p.admonition-title"), solutions_shown):
             if title.find("span", class_="caption-number") is None:
                 continue
             titles.append(text_pieces(title))
@@ -97,7 +102,7 @@ def test_no_undefined_reference_or_citation(language, solutions_shown):
 
 @pytest.mark.parametrize(("language", "solutions_shown"), EDITIONS, ids=EDITION_IDS)
 def test_every_numbered_box_of_the_website_is_in_the_pdf_with_its_number(language, solutions_shown):
-    titles = numbered_titles(language)
+    titles = numbered_titles(language, solutions_shown)
     assert len(titles) > 30, f"expected the website's theorems and exercises, got {titles}"
     text = squeeze(pdf_text(pdf_path(language, solutions_shown)))
     missing = [" … ".join(pieces) for pieces in titles if not all(squeeze(p) in text for p in pieces)]
@@ -109,9 +114,10 @@ def test_every_figure_and_equation_number_and_picture_is_in_the_pdf(language, so
     figures, equations, pictures = [], [], 0
     for page in chapter_pages(language):
         html = soup(page)
-        figures += [" ".join(n.get_text().split()) for n in html.select("figcaption span.caption-number")]
-        equations += [n.get_text().strip(" #¶") for n in html.select("span.eqno")]
-        pictures += len(html.select("figure img, div.cell_output img"))
+        figures += [" ".join(n.get_text().split())
+                    for n in shown(html.select("figcaption span.caption-number"), solutions_shown)]
+        equations += [n.get_text().strip(" #¶") for n in shown(html.select("span.eqno"), solutions_shown)]
+        pictures += len(shown(html.select("figure img, div.cell_output img"), solutions_shown))
     path = pdf_path(language, solutions_shown)
     text = " ".join(pdf_text(path).split())
     assert figures and equations
@@ -127,7 +133,7 @@ def test_every_figure_and_equation_number_and_picture_is_in_the_pdf(language, so
 def test_every_machine_check_of_the_website_is_in_the_pdf(language, solutions_shown):
     names = []
     for page in chapter_pages(language):
-        names += [text_pieces(n) for n in soup(page).select(".quatbook-badge-name")]
+        names += [text_pieces(n) for n in shown(soup(page).select(".quatbook-badge-name"), solutions_shown)]
     assert names, "expected the theorem ledger's badges on the website"
     text = squeeze(pdf_text(pdf_path(language, solutions_shown)))
     missing = [" … ".join(pieces) for pieces in names if not all(squeeze(p) in text for p in pieces)]
@@ -166,7 +172,7 @@ def test_a_page_with_a_scene_renders_with_its_picture(language, tmp_path):
     subprocess.run(["pdftoppm", "-r", "50", "-png", "-f", str(first), "-l", str(first), str(path),
                     str(tmp_path / "page")], check=True)
     image = Image.open(next(tmp_path.glob("page*.png"))).convert("L")
-    dark = sum(1 for value in image.getdata() if value < 200) / (image.width * image.height)
+    dark = sum(image.histogram()[:200]) / (image.width * image.height)  # pixels darker than 200 of 255
     assert dark > 0.05, f"page {first} of {path.name} is nearly blank ({dark:.1%} dark pixels)"
 
 
