@@ -137,6 +137,24 @@ def extract_exercise_titles(app, doctree, docname):
         holder += carrier
 
 
+class ExerciseRegistryTranslated(SphinxTransform):
+    """sphinx-exercise keeps a copy of each exercise, made by the directive before Sphinx's Locale transform
+    (20) translated it, and titles each solution from that copy: "Řešení k Cvičení 1.1 (Warm-up)". After the
+    translation the copy is made again from the translated exercise (another edition than English only)."""
+
+    default_priority = 30
+
+    def apply(self, **kwargs):
+        if (self.config.language or "en") == "en":
+            return
+        registry = getattr(self.env, "sphinx_exercise_registry", {})
+        for node in self.document.findall(nodes.Element):
+            label = node.get("label")
+            entry = registry.get(label) if label else None
+            if entry and entry.get("type") == "exercise" and entry.get("docname") == self.env.docname:
+                entry["node"] = node.deepcopy()
+
+
 class OutputsAreNotTranslated(SphinxTransform):
     """Mark every text of a code cell's output untranslatable, before Sphinx's Locale transform (20) and
     before the gettext builder extracts the messages."""
@@ -435,6 +453,7 @@ def setup(app):
     search_languages.setdefault("cs", SearchCzech)
     app.add_transform(OutputsAreNotTranslated)
     app.add_transform(ExerciseTitlesAreTranslated)
+    app.add_transform(ExerciseRegistryTranslated)
     app.connect("doctree-resolved", extract_exercise_titles)
     app.connect("doctree-read", translate_toc_captions, priority=400)
     app.connect("html-page-context", add_language_switch)
