@@ -64,3 +64,49 @@ def test_the_czech_search_finds_no_english_only_word(fresh_page):
     """The twin: a word only the English text has is not found in the Czech edition."""
     page = fresh_page("cs/search.html").page
     assert _results(page, "sandwiched") == []
+
+
+# -- the Czech explorables ----------------------------------------------------------------------------------
+def _explorables_module():
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).with_name("test_explorables.py")
+    spec = importlib.util.spec_from_file_location("quatbook_test_explorables", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+EXPLORE = _explorables_module()
+
+
+@pytest.mark.parametrize("name", EXPLORE.EXPLORABLES)
+def test_a_czech_explorable_speaks_czech_turns_and_keeps_its_labels_whole(fresh_page, name):
+    """The Czech edition's 3D figures: their own (Czech) states and picture, Czech words, and they work."""
+    import numpy as np
+
+    from quatbook.i18n import translator
+
+    scenes = translator("scenes", "cs")
+    loaded = fresh_page("cs/" + EXPLORE._rel(name))
+    page = loaded.page
+    figure = EXPLORE._open(page, name)
+    assert ".cs.states.json.gz" in figure.get_attribute("data-states")
+    alt = figure.locator("img").get_attribute("alt")
+    assert alt == scenes(EXPLORE.SCENES[name].alt) != EXPLORE.SCENES[name].alt, alt
+    stage = figure.locator(".quatbook-explorable-stage").get_attribute("aria-label")
+    assert not stage.startswith("Interactive 3D view"), stage
+    ex = EXPLORE._explorable(name)
+    first = ex.parameters[0]
+    start = (first.default_index + 1) % (len(first.values) - 1)
+    EXPLORE._set_by_keyboard(page, figure, first.name, start)
+    page.wait_for_timeout(300)
+    before = EXPLORE._main_view(figure)
+    page.keyboard.press("ArrowRight")
+    page.wait_for_timeout(500)
+    changed = int((np.abs(EXPLORE._main_view(figure) - before).sum(axis=2) > 30).sum())
+    assert changed >= EXPLORE.MIN_CHANGED_PIXELS, f"{name}: moving {first.name} changed {changed} pixels"
+    assert EXPLORE._labels_cut_off(figure) == [], f"{name}: Czech labels cut off by the edge of the view"
+    rec = loaded.recorder
+    assert rec.external_requests == [] and rec.page_errors == [], (rec.external_requests, rec.page_errors)
