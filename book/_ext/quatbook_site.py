@@ -325,6 +325,10 @@ def fail_on_untranslated(app, doctree, docname):
     """A warning for every node of a translated edition that its catalogue left in English."""
     if (app.config.language or "en") == "en" or not app.config.translation_progress_classes:
         return
+    if app.builder.name != "html":
+        # the HTML build checks each page; the LaTeX builder resolves the whole book as one doctree (named
+        # after the root page), whose texts the root page's catalogue cannot tell apart
+        return
     from sphinx.util.nodes import extract_messages
 
     # a text that is already a translation (an image's alt text, which Sphinx translates without marking it)
