@@ -15,7 +15,8 @@
   title or caption that the catalogues do not translate (a new or changed English sentence, or a fuzzy entry,
   which Sphinx does not use) is a warning naming the page and the line, so the strict build fails
   (``fail_on_untranslated``). An entry translated by itself (a name such as "SLERP") counts as translated.
-- What a code cell prints is not in the catalogues (``OutputsAreNotTranslated``): the package writes it in the
+- What a code cell prints is not in the catalogues (``OutputsAreNotTranslated``), but its figure's caption and
+  its image's alt text, which the cell's metadata gives, are: the package writes it in the
   edition's language itself (the ledger's checks, the checkers' answers: ``quatbook.i18n``), so the Czech
   edition's kernels print Czech.
 - The Czech edition's search (``SearchCzech``): Sphinx has no Czech search language and would stem Czech
@@ -155,6 +156,12 @@ class ExerciseRegistryTranslated(SphinxTransform):
                 entry["node"] = node.deepcopy()
 
 
+def _ancestors_and_self(node, stop):
+    while node is not None and node is not stop:
+        yield node
+        node = node.parent
+
+
 class OutputsAreNotTranslated(SphinxTransform):
     """Mark every text of a code cell's output untranslatable, before Sphinx's Locale transform (20) and
     before the gettext builder extracts the messages."""
@@ -165,7 +172,9 @@ class OutputsAreNotTranslated(SphinxTransform):
         for container in list(self.document.findall(nodes.container)):
             if container.get("nb_element") == "cell_code_output" or "cell_output" in container["classes"]:
                 for node in container.findall(nodes.TextElement):
-                    node["translatable"] = False
+                    # a figure's caption is the book's text (the cell's metadata, ``figure: caption:``)
+                    if not any(isinstance(n, nodes.caption) for n in _ancestors_and_self(node, container)):
+                        node["translatable"] = False
                 if self.app.builder.name == "gettext":
                     self._carry_alt_texts(container)
 
