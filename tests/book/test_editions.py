@@ -220,3 +220,24 @@ def test_the_czech_notebooks_set_the_language_and_speak_czech(site):
     assert "**Věta" in markdown and "kvaternion" in markdown
     english = json.loads((site / "_sources" / "book" / "rotation.ipynb").read_text(encoding="utf-8"))
     assert "set_language" not in "".join(english["cells"][0]["source"])
+
+
+CAPTION = re.compile(r'<span class="caption-text">(.*?)</span>', re.S)
+
+
+def untranslated_captions(english: str, czech: str) -> list[str]:
+    """The captions of a Czech page that are its English page's, word for word."""
+    return [c for c in CAPTION.findall(czech) if c.strip() and c in CAPTION.findall(english)]
+
+
+def test_every_figure_caption_is_czech(site):
+    found = {}
+    for page, text in _pages(site / "cs", skip=()):
+        english = site / page.relative_to(site / "cs")
+        if english.is_file():
+            same = untranslated_captions(english.read_text(encoding="utf-8"), text)
+            if same:
+                found[page.name] = same[:2]
+    assert found == {}, found
+    rotation = (site / "book" / "rotation.html").read_text(encoding="utf-8")
+    assert untranslated_captions(rotation, rotation)  # the twin: an English caption on a "Czech" page
