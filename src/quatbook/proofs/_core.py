@@ -687,25 +687,109 @@ def source_digest() -> str:
     return digest.hexdigest()
 
 
+class _Unfingerprintable(Exception):
+    """An object whose content cannot be written down deterministically (its claim is checked, not cached)."""
+
+
+def _fingerprint(obj, _seen=None) -> str:
+    """A text that is the same for equal claims in any process: what the cache's key digests.
+
+    Sympy objects are written with ``srepr``, containers element by element (sets and dicts sorted), a
+    function by its name, its code (bytecode, constants, names) and the contents of its closure, so that a
+    claim built otherwise, even by a changed local function of its ``env``, gets another key. An object
+    without a deterministic form (whose ``repr`` shows an address) raises :class:`_Unfingerprintable`.
+
+    >>> _fingerprint((1, "a", sp.Symbol("x") + 1)) == _fingerprint((1, "a", 1 + sp.Symbol("x")))
+    True
+    >>> _fingerprint(lambda t: t + 1) != _fingerprint(lambda t: t + 2)
+    True
+    """
+    import types
+
+    seen = set() if _seen is None else _seen
+    if obj is None or isinstance(obj, (bool, int, float, complex, bytes)):
+        return repr(obj)
+    if isinstance(obj, str):  # (a Message is its English text; its template and fields say the same)
+        return repr(str(obj))
+    if isinstance(obj, (sp.Basic, sp.MatrixBase)):
+        return sp.srepr(obj)
+    if id(obj) in seen:
+        return "<cycle>"
+    seen.add(id(obj))
+    try:
+        def each(items):
+            return ",".join(_fingerprint(item, seen) for item in items)
+
+        if isinstance(obj, (list, tuple)):
+            return f"{type(obj).__name__}({each(obj)})"
+        if isinstance(obj, (set, frozenset)):
+            return f"{type(obj).__name__}({','.join(sorted(_fingerprint(item, seen) for item in obj))})"
+        if isinstance(obj, dict):
+            pairs = sorted(f"{_fingerprint(k, seen)}:{_fingerprint(v, seen)}" for k, v in obj.items())
+            return f"dict({','.join(pairs)})"
+        if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+            fields = (f"{f.name}={_fingerprint(getattr(obj, f.name), seen)}" for f in dataclasses.fields(obj))
+            return f"{type(obj).__qualname__}({','.join(fields)})"
+        if isinstance(obj, types.CodeType):
+            return (f"code({obj.co_name},{obj.co_code.hex()},{each(obj.co_consts)},{obj.co_names},"
+                    f"{obj.co_varnames},{obj.co_freevars})")
+        if isinstance(obj, functools.partial):
+            return f"partial({_fingerprint(obj.func, seen)},{each(obj.args)},{_fingerprint(obj.keywords, seen)})"
+        if isinstance(obj, types.FunctionType):
+            cells = [cell.cell_contents for cell in obj.__closure__ or ()]
+            return (f"function({obj.__module__}.{obj.__qualname__},{_fingerprint(obj.__code__, seen)},"
+                    f"{each(cells)},{_fingerprint(obj.__defaults__, seen)},{_fingerprint(obj.__kwdefaults__, seen)})")
+        if isinstance(obj, (type, types.ModuleType, types.BuiltinFunctionType)):
+            return f"{type(obj).__name__}({getattr(obj, '__module__', '')}.{getattr(obj, '__qualname__', obj.__name__)})"
+        if type(obj).__module__ == "numpy" and hasattr(obj, "tobytes"):  # an array or a numpy scalar
+            return f"numpy({obj.dtype},{getattr(obj, 'shape', ())},{obj.tobytes().hex()})"
+        if hasattr(obj, "__dict__") and type(obj).__repr__ is object.__repr__:
+            return f"{type(obj).__module__}.{type(obj).__qualname__}({_fingerprint(vars(obj), seen)})"
+        text = repr(obj)
+        if " at 0x" in text or "object at" in text:
+            raise _Unfingerprintable(type(obj).__qualname__)
+        return f"{type(obj).__module__}.{type(obj).__qualname__}:{text}"
+    finally:
+        seen.discard(id(obj))
+
+
 def _cache_file(c: Claim):
     """Where the check of the built claim ``c`` is kept, or None when no cache folder is set.
 
-    The file is named by the claim's label and a digest of the claim itself, so that a claim built otherwise
-    (a test's variant of a builder) is never answered by another's check.
+    The file is named by the claim's label and a digest of the claim itself (:func:`_fingerprint`), so that
+    a claim built otherwise (a test's variant of a builder) is never answered by another's check.
     """
     import hashlib
     import os
-    import pickle
     from pathlib import Path
 
     folder = os.environ.get(CACHE_VARIABLE, "").strip()
     if not folder or not c.label.replace("-", "").isalnum():
         return None
     try:
-        claim_digest = hashlib.sha256(pickle.dumps(c)).hexdigest()[:20]
-    except Exception:  # noqa: BLE001 - a claim that does not pickle is checked, not cached
+        claim_digest = hashlib.sha256(_fingerprint(c).encode()).hexdigest()[:20]
+    except _Unfingerprintable:  # a claim holding an object without a deterministic form is checked, not cached
         return None
     return Path(folder) / source_digest() / f"{c.label}-{claim_digest}.pickle"
+
+
+def _stored(result: ClaimResult) -> ClaimResult:
+    """``result`` as the cache keeps it: without the claim and its steps (they may hold local functions,
+    which do not pickle); :func:`_restored` gives them back from the claim built again."""
+    bare = [dataclasses.replace(r, step=None) for r in result.steps]
+    twin = [dataclasses.replace(r, step=None) for r in result.twin_steps]
+    return dataclasses.replace(result, claim=None, steps=bare, twin_steps=twin)
+
+
+def _restored(entry, c: Claim):
+    """The cached ``entry`` for the claim ``c`` with its claim and steps put back, or None if it does not fit."""
+    if not isinstance(entry, ClaimResult) or len(entry.steps) != len(c.steps) \
+            or len(entry.twin_steps) != len(c.twin.steps) \
+            or not all(isinstance(r, StepResult) for r in entry.steps + entry.twin_steps):
+        return None
+    steps = [dataclasses.replace(r, step=s) for r, s in zip(entry.steps, c.steps)]
+    twin = [dataclasses.replace(r, step=s) for r, s in zip(entry.twin_steps, c.twin.steps)]
+    return dataclasses.replace(entry, claim=c, steps=steps, twin_steps=twin)
 
 
 @functools.lru_cache(maxsize=None)
@@ -726,8 +810,8 @@ def run(label: str) -> ClaimResult:
     if cached is not None and cached.is_file():
         try:
             with cached.open("rb") as handle:
-                result = pickle.load(handle)
-            if isinstance(result, ClaimResult) and result.claim.label == label:
+                result = _restored(pickle.load(handle), c)
+            if result is not None:
                 return result
         except Exception:  # noqa: BLE001 - an unreadable entry (a torn or foreign file): check again
             pass
@@ -735,7 +819,7 @@ def run(label: str) -> ClaimResult:
     if cached is not None:
         cached.parent.mkdir(parents=True, exist_ok=True)
         with tempfile.NamedTemporaryFile(dir=cached.parent, delete=False, suffix=".tmp") as handle:
-            pickle.dump(result, handle)
+            pickle.dump(_stored(result), handle)
         os.replace(handle.name, cached)  # atomic: a reader sees the whole entry or none
     return result
 
