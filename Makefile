@@ -116,17 +116,13 @@ catalogues: $(VENV)/.installed-book assets renderdeps
 # The PDF editions, per language in LANGUAGES: the lecturer's (_build/pdf/quatbook-<lang>.pdf, with the
 # solutions) and the student's (quatbook-<lang>-student.pdf). Sphinx's LaTeX builder writes them from the
 # HTML build's directory, so from its execution cache (after `make book` nothing is executed again; on a fresh
-# clone the first build executes the chapters), and latexmk compiles them with XeLaTeX (tools/latexpdf.py;
-# book/_ext/quatbook_latex.py says why XeLaTeX). Then the site is built again (only written, nothing read or
-# executed) so that it links the PDFs from the sidebar and holds them in pdf/ (the student's site,
-# SOLUTIONS=hide, only the student's). CI= keeps `make book` from starting clean under CI, which would
-# delete the PDFs just built.
+# clone the first edition's LaTeX build executes the chapters), and latexmk compiles each with XeLaTeX while
+# Sphinx writes the next (tools/build_pdfs.py; book/_ext/quatbook_latex.py says why XeLaTeX). Then the site is
+# built (from the same execution cache) so that it links the PDFs from the sidebar and holds them in pdf/ (the
+# student's site, SOLUTIONS=hide, only the student's). CI= keeps `make book` from starting clean under CI,
+# which would delete the PDFs just built.
 pdf: $(VENV)/.installed-book assets renderdeps pdfdeps
-	for lang in $(LANGUAGES); do \
-	  for solutions in show hide; do \
-	    $(BIN)/python tools/build_book.py --builder latex --language $$lang --solutions $$solutions; \
-	  done; \
-	done
+	$(BIN)/python tools/build_pdfs.py --languages $(LANGUAGES)
 	$(MAKE) --no-print-directory book CI=
 	@ls -l _build/pdf/*.pdf
 
@@ -171,10 +167,11 @@ sysdeps:
 
 # The tests run in two processes (pytest-xdist, one per core); the tests of one page, one fixture build or
 # one chapter's scenes stay in one process (--dist loadgroup), so that each is loaded or built once.
-# `make test` builds the PDF editions too (make pdf, after the site: nothing is executed again) and runs their
-# tests (tests/pdf) with the others: about 1.5 minutes per language on this 2-core machine.
+# `make test` builds the site through `make pdf` (the PDF editions first, which execute the chapters, then the
+# site that links them: each page is executed once per language) and runs every test, the PDFs' (tests/pdf)
+# with the others. Under CI it starts from a clean build directory.
 test: $(VENV)/.installed-test assets sysdeps pdfdeps
-	$(MAKE) --no-print-directory book
+	@if [ -n "$${CI:-}" ]; then echo "CI: clean build (no execution cache)"; rm -rf _build; fi
 	$(MAKE) --no-print-directory pdf CI=
 	$(BIN)/python -m pytest -n 2 --dist loadgroup
 

@@ -160,6 +160,16 @@ EDITION_TEXT = {
 }
 
 
+def latex_dir(site: Path, language: str, solutions: str) -> Path:
+    """Where ``--builder latex`` writes an edition's LaTeX: ``<site>[/<language>]/latex[-student]``.
+
+    >>> latex_dir(Path("/b"), "en", "show").as_posix(), latex_dir(Path("/b"), "cs", "hide").as_posix()
+    ('/b/latex', '/b/cs/latex-student')
+    """
+    out = site if language == "en" else site / language
+    return out / ("latex-student" if solutions == "hide" else "latex")
+
+
 def default_jobs() -> int:
     """One Sphinx reading process per CPU this process may run on."""
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
@@ -185,6 +195,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--builder", default="html", choices=["html", "gettext", "latex"],
                         help="'gettext' writes the translation templates (.pot) of every page; 'latex' the PDF "
                              "edition <output>/pdf/quatbook-<language>[-student].pdf")
+    parser.add_argument("--no-compile", action="store_true",
+                        help="with --builder latex: only write the LaTeX (tools/build_pdfs.py compiles it, while "
+                             "Sphinx writes the next edition)")
     parser.add_argument("--language", default="en", choices=["en", "cs"],
                         help="'cs' builds the Czech edition from locale/cs into <output>/html/cs (its own "
                              "execution cache in <output>/cs; the notebooks run with QUATBOOK_LANGUAGE=cs)")
@@ -271,8 +284,8 @@ def main(argv: list[str] | None = None) -> int:
                                   if (pdfs / pdf_name(args.language, e)).is_file()]
     builder_dir = out / args.builder
     doctreedir = out / ".doctrees-gettext" if args.builder == "gettext" else None
-    if args.builder == "latex" and args.solutions == "hide":
-        builder_dir = out / "latex-student"
+    if args.builder == "latex":
+        builder_dir = latex_dir(site, args.language, args.solutions)
     # the theorem ledger's checked claims, shared by the kernels of both editions (quatbook.proofs._core.run):
     # each claim is checked once per build directory and package source; CI's clean build checks them all
     os.environ.setdefault("QUATBOOK_LEDGER_CACHE", str(site / ".ledger-cache"))
@@ -319,8 +332,10 @@ def main(argv: list[str] | None = None) -> int:
     if result:
         print("The book build failed: see the warnings and errors above.", file=sys.stderr)
         return int(result)
-    if args.builder == "latex":
+    if args.builder == "latex" and not args.no_compile:
         return write_pdf(builder_dir, pdfs / pdf_name(args.language, args.solutions), time.perf_counter() - start)
+    if args.builder == "latex":
+        print(f"The LaTeX: {builder_dir} (Sphinx's LaTeX {time.perf_counter() - start:.0f} s)")
     return 0
 
 
