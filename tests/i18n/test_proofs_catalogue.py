@@ -264,3 +264,23 @@ def test_a_residual_in_words_is_translated_after_the_ledgers_disk_cache(czech):
     back = pickle.loads(pickle.dumps(residual))
     assert back == residual == "no single relation rewrites jjk into k"
     assert tr(back) == "žádný jednotlivý vztah nepřepíše jjk na k"
+
+
+def unlisted_statement_prose(claims) -> list[str]:
+    """The ``\\text{...}`` prose of the claims' statements that is not marked for the catalogue."""
+    return [f"{c.label}: {text}" for c in claims if isinstance(c.statement, str)
+            for text in _render._TEXT.findall(c.statement) if text not in _render.STATEMENT_PROSE]
+
+
+def test_the_prose_inside_every_statement_is_marked_and_shown_in_czech(czech):
+    claims = [proofs.get_claim(label) for label in proofs.labels()]
+    assert unlisted_statement_prose(claims) == []
+    with_prose = [c for c in claims if _render._TEXT.search(c.statement)]
+    assert with_prose
+    for c in with_prose:
+        shown = _render._statement_tex(c)
+        assert all(text not in shown for text in _render.STATEMENT_PROSE), (c.label, shown)
+        assert _render._TEXT.sub("", shown) == _render._TEXT.sub("", c.statement)  # the formulas as checked
+    # its twin: a statement with prose nobody marked is named
+    odd = dataclasses.replace(claims[0], statement=claims[0].statement + r"\ \text{(for all angles)}")
+    assert unlisted_statement_prose([odd]) == [f"{odd.label}: (for all angles)"]

@@ -34,7 +34,7 @@ import re
 import sympy as sp
 
 from quatbook.proofs._core import ClaimResult, StepResult, Word
-from quatbook.proofs._text import _, kind_name, method_name, ngettext, tr
+from quatbook.proofs._text import N_, _, kind_name, method_name, ngettext, tr
 
 MAX_RESIDUAL_CHARS = 600
 MAX_LISTED_HYPOTHESES = 3
@@ -208,9 +208,23 @@ def _tex(obj) -> str:
     return sp.latex(obj)
 
 
+#: the prose inside the statements' TeX (``\text{...}``, which the parse-back skips as a clause's comment),
+#: each marked for the catalogue so that it is shown in the edition's language
+STATEMENT_PROSE = (N_("(rank below 3)"), N_("(rank 2)"),
+                   N_("(every rotation matrix is of this form for some angles)"))
+_TEXT = re.compile(r"\\text\{([^{}]*)\}")
+
+
 def _statement_tex(claim) -> str:
+    r"""The statement's TeX as shown: its ``\text{...}`` prose translated, its formulas as checked.
+
+    >>> from types import SimpleNamespace
+    >>> _statement_tex(SimpleNamespace(statement=r"\det J = 0\ \text{(rank below 3)}"))
+    '\\det J = 0\\ \\text{(rank below 3)}'
+    """
     st = claim.statement
-    return st if isinstance(st, str) else sp.latex(st)
+    tex = st if isinstance(st, str) else sp.latex(st)
+    return _TEXT.sub(lambda m: r"\text{" + tr(m.group(1)) + "}", tex)
 
 
 def _relation(step) -> str:
