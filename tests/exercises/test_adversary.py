@@ -782,11 +782,17 @@ def test_keyboard_interrupt_from_the_user_stops_the_check_and_its_child():
     import threading
 
     before = _children()
+    # Ctrl-C as a notebook's kernel delivers it: ipykernel runs a cell under Python's default SIGINT handler
+    # (its pre_handler_hook); a test process may hold another one, installed by an earlier test (seen in
+    # full runs: the check then ran to its time limit and gave a verdict)
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
             algebra.check_multiply_function(_sleep)
+        assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # the check left it alone
     finally:
         timer.cancel()
+        signal.signal(signal.SIGINT, previous)
     assert _children() - before == set()
