@@ -7,8 +7,6 @@ passes), with the ``--repo-url`` they open, links each to the chapter.
 
 import os
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -27,15 +25,10 @@ def test_no_launch_button_by_default():
     assert LAUNCH.findall(page.read_text(encoding="utf-8")) == []
 
 
-def test_launch_buttons_when_set(tmp_path):
-    run = subprocess.run(
-        [sys.executable, str(ROOT / "tools" / "build_book.py"), "--page", "conventions", "--output", str(tmp_path),
-         "--jupyterhub-url", "https://hub.example.edu", "--binderhub-url", "https://mybinder.org",
-         "--repo-url", "https://github.com/quatbook/rotations-in-3d-and-quaternions"],  # what they open
-        capture_output=True, text=True, timeout=600,
-    )
-    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
-    links = LAUNCH.findall((tmp_path / "html" / "book" / "conventions.html").read_text(encoding="utf-8"))
-    assert any(link.startswith("https://hub.example.edu/hub/user-redirect/git-pull?") and "book/conventions.md" in link
+@pytest.mark.xdist_group("addressed-build")
+def test_launch_buttons_when_set(addressed_build):
+    build = addressed_build  # tests/book/conftest.py
+    links = LAUNCH.findall((build.html / "book" / f"{build.page}.html").read_text(encoding="utf-8"))
+    assert any(link.startswith(f"{build.hub}/hub/user-redirect/git-pull?") and f"book/{build.page}.md" in link
                for link in links), links
-    assert any(link.startswith("https://mybinder.org/v2/gh/") for link in links), links
+    assert any(link.startswith(f"{build.binder}/v2/gh/") for link in links), links

@@ -214,36 +214,38 @@ def test_repository_buttons_follow_the_build(site):
     assert problems == {}
 
 
-@pytest.fixture(scope="module")
-def repo_build(tmp_path_factory):
-    """A one-page build (the glossary: no code to execute) with the repository's address."""
-    out = tmp_path_factory.mktemp("repo-build")
-    run = subprocess.run([sys.executable, str(ROOT / "tools" / "build_book.py"), "--page", "glossary",
-                          "--output", str(out), "--repo-url", REPO],
-                         capture_output=True, text=True, timeout=600)
-    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
-    return out / "html"
+#: the chapter of the one-page build with the repository's address (tests/book/conftest.py)
+PAGE = "conventions"
 
 
+@pytest.fixture()
+def repo_build(addressed_build):
+    """The site of a one-page build (tests/book/conftest.py) with the repository's address."""
+    assert (addressed_build.page, addressed_build.repo) == (PAGE, REPO)
+    return addressed_build.html
+
+
+@pytest.mark.xdist_group("addressed-build")
 def test_repository_buttons_point_at_the_page_source(repo_build):
-    page = repo_build / "book" / "glossary.html"
+    page = repo_build / "book" / f"{PAGE}.html"
     html = page.read_text(encoding="utf-8")
     assert json.loads((repo_build / "quatbook-build.json").read_text())["repo_url"] == REPO
-    assert repository_button_problems(html, "book/glossary.md", REPO) == []
-    assert (ROOT / "book" / "glossary.md").is_file()
+    assert repository_button_problems(html, f"book/{PAGE}.md", REPO) == []
+    assert (ROOT / "book" / f"{PAGE}.md").is_file()
     (issue,) = ISSUE.findall(html)
-    assert "glossary" in issue, f"the issue is not about the page: {issue}"
+    assert PAGE in issue, f"the issue is not about the page: {issue}"
 
 
+@pytest.mark.xdist_group("addressed-build")
 def test_wrong_or_missing_repository_buttons_are_reported(repo_build):
-    with_repo = (repo_build / "book" / "glossary.html").read_text(encoding="utf-8")
-    assert repository_button_problems(with_repo, "book/glossary.md", "")[0].startswith(
+    with_repo = (repo_build / "book" / f"{PAGE}.html").read_text(encoding="utf-8")
+    assert repository_button_problems(with_repo, f"book/{PAGE}.md", "")[0].startswith(
         "a link to a repository in a build without one")
     assert repository_button_problems(with_repo, "book/algebra.md", REPO) == [
-        f"expected the edit button to open {REPO}/edit/main/book/algebra.md, got {[f'{REPO}/edit/main/book/glossary.md']}"]
+        f"expected the edit button to open {REPO}/edit/main/book/algebra.md, got {[f'{REPO}/edit/main/book/{PAGE}.md']}"]
     without = ISSUE.sub('href="#"', EDIT.sub('href="#"', with_repo))
-    assert [p.split(",")[0] for p in repository_button_problems(without, "book/glossary.md", REPO)] == [
-        f"expected the edit button to open {REPO}/edit/main/book/glossary.md", f"expected an open-an-issue button of {REPO}"]
+    assert [p.split(",")[0] for p in repository_button_problems(without, f"book/{PAGE}.md", REPO)] == [
+        f"expected the edit button to open {REPO}/edit/main/book/{PAGE}.md", f"expected an open-an-issue button of {REPO}"]
 
 
 @pytest.mark.parametrize("args, message", [
