@@ -691,13 +691,50 @@ class _Unfingerprintable(Exception):
     """An object whose content cannot be written down deterministically (its claim is checked, not cached)."""
 
 
+_SYMPY_DIGESTS: dict = {}  # id(expression) -> (expression, digest): sympy objects are immutable
+
+
+def _sympy_digest(e) -> str:
+    """A digest of the sympy object ``e`` that is the same in every process: its class and, recursively, its
+    arguments' digests (a leaf by ``srepr``: names, assumptions, numbers), each shared subtree digested once.
+
+    It names what ``srepr`` would write (a Poly, whose domain is not among its arguments, and a matrix, by
+    its shape and entries, included) at a fraction of the printing.
+
+    >>> x, y = sp.symbols("x y")
+    >>> _sympy_digest(x + y) == _sympy_digest(y + x), _sympy_digest(x + y) == _sympy_digest(x - y)
+    (True, False)
+    >>> _sympy_digest(sp.Symbol("x", positive=True)) == _sympy_digest(x)
+    False
+    """
+    import hashlib
+
+    known = _SYMPY_DIGESTS.get(id(e))
+    if known is not None and known[0] is e:
+        return known[1]
+    if isinstance(e, sp.MatrixBase):
+        text = f"{type(e).__name__}{e.shape}(" + ",".join(_sympy_digest(entry) for entry in e) + ")"
+    elif not e.args or isinstance(e, sp.Poly):
+        text = sp.srepr(e)
+    else:
+        text = f"{type(e).__name__}(" + ",".join(
+            _sympy_digest(a) if isinstance(a, (sp.Basic, sp.MatrixBase)) else repr(a) for a in e.args) + ")"
+    digest = hashlib.sha1(text.encode()).hexdigest()
+    if not isinstance(e, sp.MatrixBase):  # (a mutable matrix can change under its id)
+        if len(_SYMPY_DIGESTS) > 200_000:
+            _SYMPY_DIGESTS.clear()
+        _SYMPY_DIGESTS[id(e)] = (e, digest)
+    return digest
+
+
 def _fingerprint(obj, _seen=None) -> str:
     """A text that is the same for equal claims in any process: what the cache's key digests.
 
-    Sympy objects are written with ``srepr``, containers element by element (sets and dicts sorted), a
-    function by its name, its code (bytecode, constants, names) and the contents of its closure, so that a
-    claim built otherwise, even by a changed local function of its ``env``, gets another key. An object
-    without a deterministic form (whose ``repr`` shows an address) raises :class:`_Unfingerprintable`.
+    Sympy objects are written as a digest of their tree (:func:`_sympy_digest`), containers element by
+    element (sets and dicts sorted), a function by its name, its code (bytecode, constants, names) and the
+    contents of its closure, so that a claim built otherwise, even by a changed local function of its
+    ``env``, gets another key. An object without a deterministic form (whose ``repr`` shows an address)
+    raises :class:`_Unfingerprintable`.
 
     >>> _fingerprint((1, "a", sp.Symbol("x") + 1)) == _fingerprint((1, "a", 1 + sp.Symbol("x")))
     True
@@ -712,7 +749,7 @@ def _fingerprint(obj, _seen=None) -> str:
     if isinstance(obj, str):  # (a Message is its English text; its template and fields say the same)
         return repr(str(obj))
     if isinstance(obj, (sp.Basic, sp.MatrixBase)):
-        return sp.srepr(obj)
+        return _sympy_digest(obj)
     if id(obj) in seen:
         return "<cycle>"
     seen.add(id(obj))
