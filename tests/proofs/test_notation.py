@@ -156,7 +156,9 @@ def test_statement_objects_of_every_claim():
 
 
 def test_every_displayed_formula_of_the_ledger_parses_back():
-    problems = [p for label in labels() for p in parse_back(get_claim(label))]
+    # the ledger's own parse-back of each claim (ClaimResult.notation: parse_back, run by the check and kept in
+    # the ledger's cache with it); a mismatch fails it, as the next test shows
+    problems = [p for label in labels() for p in _core.run(label).notation]
     assert problems == []
 
 
