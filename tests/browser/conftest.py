@@ -378,6 +378,21 @@ def pytest_collection_modifyitems(config, items):
                 viewport = "phone" if name == "phone_site_page" else "desktop"
                 item.add_marker(pytest.mark.xdist_group(f"page-{viewport}-{callspec.params[name]}"))
                 break
+    _page_after_page(items, "explore-")
+
+
+def _group(item):
+    marker = item.get_closest_marker("xdist_group")
+    return (marker.args[0] if marker.args else marker.kwargs.get("name", "")) if marker else ""
+
+
+def _page_after_page(items, prefix):
+    """Run the tests whose xdist group starts with ``prefix`` (one group per page) one page after another, each
+    page's in their order: a ``module_page`` then loads each page once, not once per test function."""
+    slots = [k for k, item in enumerate(items) if _group(item).startswith(prefix)]
+    ordered = sorted((items[k] for k in slots), key=_group)  # (stable: the order within a page is kept)
+    for k, item in zip(slots, ordered):
+        items[k] = item
 
 
 def pytest_runtest_setup(item):

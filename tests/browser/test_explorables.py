@@ -9,7 +9,8 @@ PNG. For the three explorables of issue 12 the semantics too: the gimbal's lock 
 r' = q r q̄, the drawn SLERP/NLERP states are ``qb.slerp``/``qb.nlerp``. For every static 3D scene, "Rotate in
 3D" keeps the labels of the picture and fills its frame like it.
 
-Uses ``module_page`` (pages it clicks in) of ``tests/browser/conftest.py``.
+Uses ``module_page`` (pages it clicks in) of ``tests/browser/conftest.py``: the tests of one chapter page
+run one after another on one load of it (each test opens what it needs and sets the controls it reads).
 """
 
 from __future__ import annotations
@@ -40,6 +41,16 @@ STATIC_3D = sorted((n for n, s in SCENES.items() if s.kind == "3d"),
 
 def _rel(name):
     return f"book/{SCENES[name].chapter}.html"
+
+
+def _on_page(name):
+    """The mark of a test on scene ``name``'s chapter page: the tests of one page form one xdist group, which
+    the browser conftest runs page after page, so that they share its load (``module_page``)."""
+    return pytest.mark.xdist_group(f"explore-{SCENES[name].chapter}")
+
+
+def _by_page(names):
+    return [pytest.param(name, marks=_on_page(name)) for name in names]
 
 
 def _pixels(png_bytes):
@@ -106,7 +117,7 @@ def _chosen_indices(ex):
     return {p.name: (p.default_index + 2 + k) % len(p.values) for k, p in enumerate(ex.parameters)}
 
 
-@pytest.mark.parametrize("name", EXPLORABLES)
+@pytest.mark.parametrize("name", _by_page(EXPLORABLES))
 def test_explorable_opens_by_keyboard_and_fetches_its_states_only_then(module_page, name):
     loaded = module_page(_rel(name))
     page = loaded.page
@@ -133,7 +144,7 @@ def test_explorable_opens_by_keyboard_and_fetches_its_states_only_then(module_pa
                                                                    rec.page_errors)
 
 
-@pytest.mark.parametrize("name", EXPLORABLES)
+@pytest.mark.parametrize("name", _by_page(EXPLORABLES))
 def test_explorable_each_control_moves_by_keyboard_and_changes_the_drawing(module_page, name):
     page = module_page(_rel(name)).page
     figure = _open(page, name)
@@ -156,7 +167,7 @@ def test_explorable_each_control_moves_by_keyboard_and_changes_the_drawing(modul
         assert changed >= MIN_CHANGED_PIXELS, f"{name}: moving {p.name} changed {changed} pixels"
 
 
-@pytest.mark.parametrize("name", EXPLORABLES)
+@pytest.mark.parametrize("name", _by_page(EXPLORABLES))
 def test_explorable_drawn_state_at_chosen_values_is_the_numeric_cores(module_page, name):
     page = module_page(_rel(name)).page
     figure = _open(page, name)
@@ -210,6 +221,7 @@ def _labels_cut_off(figure):
     return cut
 
 
+@_on_page("hopf-explore")
 def test_hopf_labels_stay_whole_inside_the_view_at_every_base_point(module_page):
     """The fibre's label sits above the fibre's top; for base points whose fibre reaches the view's left
     edge it was cut off (stage 3, polar 120-160 degrees at azimuths 180 and 270): the player keeps each label
@@ -233,7 +245,7 @@ def test_hopf_labels_stay_whole_inside_the_view_at_every_base_point(module_page)
     assert cut == {}, f"{name}: labels cut off at (polar, azimuth): {cut}"
 
 
-@pytest.mark.parametrize("name", EXPLORABLES)
+@pytest.mark.parametrize("name", _by_page(EXPLORABLES))
 def test_explorable_never_plays_by_itself_and_prints_its_picture(module_page, name):
     page = module_page(_rel(name)).page
     figure = _open(page, name)
@@ -256,6 +268,7 @@ def _press_to(page, figure, param, ex, value):
     page.wait_for_timeout(300)
 
 
+@_on_page("gimbal-explore")
 def test_gimbal_says_lock_as_beta_reaches_90_and_the_axes_coincide(module_page):
     page = module_page(_rel("gimbal-explore")).page
     figure = _open(page, "gimbal-explore")
@@ -279,6 +292,7 @@ def test_gimbal_says_lock_as_beta_reaches_90_and_the_axes_coincide(module_page):
                                expected, atol=VALUE_ATOL)
 
 
+@_on_page("rodrigues-explore")
 def test_rodrigues_image_is_q_r_qbar_and_q_is_half_the_angle(module_page):
     from quatbook.scenes import rodrigues
 
@@ -298,6 +312,7 @@ def test_rodrigues_image_is_q_r_qbar_and_q_is_half_the_angle(module_page):
     assert "θ/2 = 127.5°" in figure.locator(".quatbook-explorable-message").inner_text()
 
 
+@_on_page("slerp-nlerp-explore")
 def test_slerp_nlerp_drawn_states_are_the_numeric_cores(module_page):
     from quatbook.scenes import interpolation
 
@@ -322,7 +337,7 @@ def _ink_box(pixels):
     return xs.min(), xs.max(), ys.min(), ys.max()
 
 
-@pytest.mark.parametrize("name", STATIC_3D)
+@pytest.mark.parametrize("name", _by_page(STATIC_3D))
 def test_rotate_in_3d_keeps_the_labels_and_fills_the_frame_like_the_picture(module_page, name):
     page = module_page(_rel(name)).page
     figure = _figure(page, name)
