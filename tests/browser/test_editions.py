@@ -82,14 +82,15 @@ EXPLORE = _explorables_module()
 
 
 @pytest.mark.parametrize("name", EXPLORE.EXPLORABLES)
-def test_a_czech_explorable_speaks_czech_turns_and_keeps_its_labels_whole(fresh_page, name):
-    """The Czech edition's 3D figures: their own (Czech) states and picture, Czech words, and they work."""
+def test_a_czech_explorable_speaks_czech_turns_and_keeps_its_labels_whole(module_page, name):
+    """The Czech edition's 3D figures: their own (Czech) states and picture, Czech words, and they work (the
+    explorables of one chapter, next to each other in EXPLORABLES, on one load of its page)."""
     import numpy as np
 
     from quatbook.i18n import translator
 
     scenes = translator("scenes", "cs")
-    loaded = fresh_page("cs/" + EXPLORE._rel(name))
+    loaded = module_page("cs/" + EXPLORE._rel(name))
     page = loaded.page
     figure = EXPLORE._open(page, name)
     assert ".cs.states.json.gz" in figure.get_attribute("data-states")
