@@ -17,6 +17,11 @@ reported and the exit status is non-zero if there was any. ``--page`` builds a m
 chapter for writing it; there cross-references to other pages cannot resolve, so warnings are listed but
 do not fail the run.
 
+``--solutions hide`` builds the student edition: every solution is left out as the pages are written, from
+the same environment as the lecturer's edition, so after a build of one edition the other is only written
+(no page is read or executed again; into the same ``<output>/html``, or a copy of ``<output>/.doctrees`` in
+another ``--output``).
+
 ``--builder latex`` writes the book as LaTeX into ``<output>/latex`` (the student edition, ``--solutions hide``,
 into ``latex-student``: written from the same environment, its solutions left out as it is written) and
 compiles it with latexmk and XeLaTeX (``tools/latexpdf.py``) into ``<output>/pdf/quatbook-<language>.pdf``
@@ -231,11 +236,10 @@ def main(argv: list[str] | None = None) -> int:
     write_serially()
 
     overrides: dict[str, object] = {}
-    if args.solutions == "hide" and args.builder == "latex":
-        # the student's PDF is written from the lecturer's environment without the solutions (quatbook_latex)
-        overrides["quatbook_latex_solutions"] = "hide"
-    elif args.solutions == "hide":
-        overrides["hide_solutions"] = True
+    if args.solutions == "hide":
+        # the student's edition (site and PDF) is written from the lecturer's environment without the
+        # solutions: no page is read or executed again (quatbook.exercises.sphinxext)
+        overrides["quatbook_solutions"] = "hide"
     root = args.root.resolve()
     toc = root / "_toc.yml"
     strict = True

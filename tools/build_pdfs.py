@@ -1,6 +1,6 @@
 """Build the PDF editions: each language's lecturer's and student's PDF, in ``<output>/pdf``.
 
-Usage (``make pdf`` calls this, then builds the site again so that it links the PDFs):
+Usage (``make pdf`` calls this, then builds the site, which links the PDFs, from the same execution cache):
     python tools/build_pdfs.py [--languages en cs] [--output DIR]
 
 Sphinx writes the editions' LaTeX one after the other (``tools/build_book.py --builder latex --no-compile``:

@@ -20,9 +20,9 @@ with latexmk and XeLaTeX. What this extension changes in Sphinx's and sphinx-jup
   ``quatbook.sty``.
 - Theorems, definitions and exercises are numbered per chapter, as on the website ("Theorem 1.2"), not per
   section ("Theorem 1.4.2", sphinx-jupyterbook-latex's ``numfig_secnum_depth = 2``); equations too.
-- The student's PDF (``quatbook_latex_solutions = "hide"``: ``build_book.py --builder latex --solutions hide``)
-  leaves every solution out when the LaTeX is written, from the same environment as the lecturer's: sphinx-
-  exercise's ``hide_solutions`` acts when the pages are read, so it would read (and check) every page again.
+- The student's PDF (``build_book.py --builder latex --solutions hide``) leaves every solution out when the
+  LaTeX is written, from the same environment as the lecturer's (``quatbook_solutions = "hide"``, the student
+  edition's setting for every builder: :mod:`quatbook.exercises.sphinxext`).
 - Proofs are set as in a printed book (the first word in italics, a square at the end), not as a box; a
   cell's picture (a 3D scene's PNG, the static image of an explorable) is printed at 72 % of the line.
 - One bibliography, at the end (Sphinx gathers the references there, and left the bibliography page's
@@ -441,30 +441,6 @@ class OneBibliography(SphinxPostTransform):
             start.parent.remove(start)
 
 
-# ------------------------------------------------------------------ the student's edition
-
-
-class RemoveSolutions(SphinxPostTransform):
-    """The student's PDF: every solution (sphinx-exercise's merged ``solution_node``) left out."""
-
-    default_priority = 4  # before sphinx-exercise's post-transforms resolve references and titles
-    formats = ("latex",)
-
-    def run(self, **kwargs) -> None:
-        if self.app.config.quatbook_latex_solutions != "hide":
-            return
-        from sphinx_exercise.nodes import solution_node
-
-        for node in list(self.document.findall(solution_node)):
-            node.parent.remove(node)
-
-
-def check_solutions_setting(app, config) -> None:
-    if config.quatbook_latex_solutions not in ("show", "hide"):
-        raise ValueError(f"Expected quatbook_latex_solutions to be 'show' or 'hide', "
-                         f"got {config.quatbook_latex_solutions!r}.")
-
-
 # ------------------------------------------------------------------ unnumbered appendices
 
 
@@ -625,10 +601,6 @@ def setup(app):
     app.add_config_value("quatbook_pdfs", [], "html")
     app.add_config_value("quatbook_pdf_stamp", "", "html")
     app.connect("config-inited", stamp_pdfs)
-    # not "env": the student's PDF is written from the lecturer's environment, nothing is read again
-    app.add_config_value("quatbook_latex_solutions", "show", "")
-    app.connect("config-inited", check_solutions_setting)
-    app.add_post_transform(RemoveSolutions)
     app.add_post_transform(PlainProofs)
     app.add_post_transform(PartTitles)
     app.add_post_transform(OneBibliography)

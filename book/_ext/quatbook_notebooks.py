@@ -14,8 +14,9 @@ button) from its *resolved* doctree, by QuantEcon's sphinx-tojupyter translator 
   and every rung's heading is saved collapsed (``jp-MarkdownHeadingCollapsed``, and ``heading_collapsed``
   for classic Notebook's collapsible-headings extension), so that its cells show only when the reader opens
   it; a solution's code cells are also collapsed themselves (``jupyter.source_hidden``, ``outputs_hidden``).
-  The rungs' cells carry the tag ``hint`` or ``solution``. In the student edition (``hide_solutions``) the
-  solutions are not in the doctree, so they are not in the notebook either, and the hints stay;
+  The rungs' cells carry the tag ``hint`` or ``solution``. In the student edition
+  (``quatbook_solutions = "hide"``) the solutions are left out of the doctree as it is written, so they are
+  not in the notebook either, and the hints stay;
 - the first cell installs the ``quatbook`` wheel that the site ships (``wheels/``), with the extras the
   chapter's imports need, from the site's address ``quatbook_site_url`` (set at build time).
 
@@ -54,7 +55,8 @@ from sphinx.util import logging
 from sphinx_proof import nodes as proof_nodes
 from sphinx_tojupyter.writers.translate_all import JupyterTranslator
 
-from quatbook.exercises.sphinxext import hint_summary  # "Hint 2" in the edition's language, as on the page
+# hint_summary: "Hint 2" in the edition's language, as on the page
+from quatbook.exercises.sphinxext import hint_summary, solutions_hidden
 
 logger = logging.getLogger(__name__)
 #: the names of theorems, proofs and solutions as sphinx-proof and sphinx-exercise translate them on the page
@@ -602,7 +604,7 @@ def page_notebook(app, pagename, source_path, wheel):
             "page_url": page_url,
             "site_url": site_url,
             "extras": extras,
-            "edition": "student" if app.config.hide_solutions else "full",
+            "edition": "student" if solutions_hidden(app.config) else "full",
             "language": app.config.language or "en",
         },
     }

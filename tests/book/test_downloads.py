@@ -2,7 +2,8 @@
 
 Both editions: the site in ``_build/html`` (``make book``, which ``make test`` runs first; the same path as
 the browser tests, or ``QUATBOOK_SITE``) and the student edition, built here once into
-``_build/student`` (``--solutions hide``, reusing the main build's execution cache) unless it is up to date.
+``_build/student`` (``--solutions hide``, written from the main build's environment: nothing is read or
+executed again) unless it is up to date.
 
 - Every download is clean Markdown for plain Jupyter: no MyST directive or role left, theorems and
   exercises numbered as on the website, links pointing at the site's pages.
@@ -84,14 +85,16 @@ def site():
 
 @pytest.fixture(scope="module")
 def student_site(site):
-    """The student edition, built next to the site (its execution cache copied from the site's build)."""
+    """The student edition, built next to the site: written from a copy of the site's environment (its doctrees
+    and execution cache), so no page is read again."""
     index = STUDENT_SITE / "index.html"
     if not index.is_file() or index.stat().st_mtime < (site / "index.html").stat().st_mtime:
         main_out = site.parent
         STUDENT_OUT.mkdir(parents=True, exist_ok=True)
-        for name in (".jupyter_cache", ".quatbook-digest"):
+        for name in (".doctrees", ".jupyter_cache", ".quatbook-digest"):
             source, target = main_out / name, STUDENT_OUT / name
-            if source.is_dir() and not target.exists():
+            if source.is_dir():
+                shutil.rmtree(target, ignore_errors=True)
                 shutil.copytree(source, target)
             elif source.is_file():
                 shutil.copy2(source, target)
@@ -103,7 +106,11 @@ def student_site(site):
             capture_output=True, text=True, timeout=1800,
         )
         assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
-        print(f"student edition built in {time.monotonic() - started:.0f} s")
+        log = re.sub(r"\x1b\[[0-9;]*m", "", run.stdout)  # without the colours
+        reading = re.search(r"updating environment: (?:\[[^]]*\] )?(\d+) added, (\d+) changed", log)
+        assert reading, log[-3000:]
+        assert reading.groups() == ("0", "0"), f"the student edition read pages again: {reading.group(0)}"
+        print(f"student edition written in {time.monotonic() - started:.0f} s")
     return STUDENT_SITE
 
 

@@ -1,10 +1,13 @@
-"""The student edition: with ``hide_solutions`` no solution text is in the built site.
+"""The student edition: with the solutions hidden no solution text is in the built site.
 
 The fixture uses the book's own notebook converter (book/_ext/quatbook_notebooks.py) for the download.
 
-Builds the fixture book tests/fixtures/exercises_book twice (strict, ``-W``): with the solutions
-shown every solution marker is in the page; with them hidden none is anywhere in the output (HTML,
-search index, the copied sources and the download notebook), while the exercises and the text around them remain.
+Builds the fixture book tests/fixtures/exercises_book (strict, ``-W``): with the solutions shown every
+solution marker is in the page; with them hidden none is anywhere in the output (HTML, search index, the
+copied sources and the download notebook), while the exercises and the text around them remain. Hidden
+either by sphinx-exercise's ``hide_solutions`` (as the pages are read) or by the book's
+``quatbook_solutions = "hide"`` (as they are written: the student edition written from the lecturer's
+environment, reading no page again, and the lecturer's written back from it).
 """
 
 import json
@@ -26,22 +29,31 @@ HINT_MARKERS = ["HINT-ONE-GATED", "HINT-TWO-GATED"]
 KEPT_MARKERS = ["EXERCISE-TEXT-GATED", "EXERCISE-TEXT-PLAIN", "AFTER-SOLUTION-TEXT", "CLOSING-TEXT"] + HINT_MARKERS
 
 
-def _build(tmp_path, hide, append="", expect_ok=True):
+#: the two ways to hide the solutions: the config line each sets
+HIDING = {"hide_solutions": ("hide_solutions: false", "hide_solutions: true"),
+          "quatbook_solutions": ("quatbook_solutions: show", "quatbook_solutions: hide")}
+
+
+def _build(tmp_path, hide, append="", expect_ok=True, setting="hide_solutions", log=None):
     book = tmp_path / "book"
-    shutil.copytree(FIXTURE, book)
+    if not book.exists():
+        shutil.copytree(FIXTURE, book)
     if append:
         chapter = book / "chapter.md"
         chapter.write_text(chapter.read_text() + append)
     (book / "_ext").mkdir(exist_ok=True)
     shutil.copy(ROOT / "book" / "_ext" / "quatbook_notebooks.py", book / "_ext")  # the download notebooks
     config = book / "_config.yml"
-    text = config.read_text()
-    assert "hide_solutions: false" in text
-    config.write_text(text.replace("hide_solutions: false", f"hide_solutions: {str(hide).lower()}"))
+    text = (FIXTURE / "_config.yml").read_text()
+    shown, hidden = HIDING[setting]
+    assert shown in text
+    config.write_text(text.replace(shown, hidden) if hide else text)
     result = subprocess.run(
         [str(JUPYTER_BOOK), "build", str(book), "--path-output", str(tmp_path / "out"), "-W", "-n", "--keep-going"],
         capture_output=True, text=True, timeout=600,
     )
+    if log is not None:
+        log.append(re.sub(r"\x1b\[[0-9;]*m", "", result.stdout + result.stderr))  # without the colours
     if not expect_ok:
         return result
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
@@ -53,9 +65,8 @@ def _site_text(html):
             if path.is_file() and path.suffix in {".html", ".js", ".md", ".ipynb", ".txt"}}
 
 
-@pytest.mark.book
-def test_student_edition_shown_has_every_solution(tmp_path):
-    html = _build(tmp_path, hide=False)
+def _assert_lecturer_edition(html):
+    """Every solution in the page and in the download notebook, the exercises and the hints too."""
     page = (html / "chapter.html").read_text()
     for marker in SOLUTION_MARKERS + KEPT_MARKERS:
         assert marker in page, marker
@@ -150,8 +161,30 @@ def _assert_notebook_ladder(notebook, solutions):
 
 
 @pytest.mark.book
-def test_student_edition_hidden_has_no_solution_anywhere(tmp_path):
-    html = _build(tmp_path, hide=True)
+def test_student_edition_hidden_as_read_has_no_solution_anywhere(tmp_path):
+    """sphinx-exercise's hide_solutions, which acts as the pages are read."""
+    _assert_student_edition(_build(tmp_path, hide=True, setting="hide_solutions"))
+
+
+@pytest.mark.book
+def test_each_edition_is_written_whole_from_the_others_environment(tmp_path):
+    """The lecturer's edition, then quatbook_solutions = "hide" in the same build directory, then back: each
+    time the edition is whole (every solution shown, or none anywhere), and the switches read no page (nor
+    execute one) but write every page again."""
+    logs = []
+    _assert_lecturer_edition(_build(tmp_path, hide=False, setting="quatbook_solutions", log=logs))
+    _assert_student_edition(_build(tmp_path, hide=True, setting="quatbook_solutions", log=logs))
+    html = _build(tmp_path, hide=False, setting="quatbook_solutions", log=logs)
+    _assert_lecturer_edition(html)
+    assert "SOLUTION-PROSE-GATED" in (html / "_sources" / "chapter.md").read_text()
+    reading = [re.search(r"updating environment: (?:\[[^]]*\] )?(\d+) added, (\d+) changed", log) for log in logs]
+    assert all(reading), [log[-2000:] for log in logs]
+    assert int(reading[0].group(1)) > 0  # the first build reads the pages
+    assert [m.groups() for m in reading[1:]] == [("0", "0"), ("0", "0")]  # the others only write them
+    assert all(re.search(r"writing output\.\.\. .*chapter", log, re.S) for log in logs)
+
+
+def _assert_student_edition(html):
     site = _site_text(html)
     leaks = {str(path.relative_to(html)): marker for path, text in site.items()
              for marker in SOLUTION_MARKERS if marker in text}

@@ -9,6 +9,13 @@ the HTML, no longer in a dropdown. This extension replaces the
 solution has ``:hidden:``), leaves a marker, and a transform removes
 everything from the marker up to and including the matching ``solution-end``.
 
+The student edition is the setting ``quatbook_solutions = "hide"`` (``tools/build_book.py
+--solutions hide``). It acts when the pages are written, not when they are read
+(:class:`RemoveSolutions`, for every builder: the website, the notebook downloads,
+the search index, the PDF), so a student edition is written from the lecturer's
+environment without reading or executing a page again. ``hide_solutions = True``
+(sphinx-exercise's own setting, which acts when the pages are read) works as well.
+
 Sphinx also copies each page's source to ``_sources/`` (the "download the
 source" button); a student edition must not offer the solutions there either.
 With solutions hidden, the extension rewrites those copies at the end of the
@@ -40,6 +47,9 @@ Examples
 >>> from quatbook.exercises import sphinxext
 >>> sphinxext.RemoveHiddenGatedSolutions.default_priority < 10
 True
+>>> from types import SimpleNamespace
+>>> sphinxext.solutions_hidden(SimpleNamespace(hide_solutions=False, quatbook_solutions="hide"))
+True
 """
 
 from __future__ import annotations
@@ -51,10 +61,11 @@ from pathlib import Path
 from docutils import nodes
 from docutils.parsers.rst import directives
 from sphinx.transforms import SphinxTransform
+from sphinx.transforms.post_transforms import SphinxPostTransform
 from sphinx.util import logging
 from sphinx.util.docutils import SphinxDirective
 from sphinx_exercise.directive import SolutionStartDirective
-from sphinx_exercise.nodes import solution_end_node
+from sphinx_exercise.nodes import solution_end_node, solution_node
 
 from ..i18n import LANGUAGES, N_, translator
 
@@ -63,6 +74,8 @@ __all__ = [
     "hidden_solution_start",
     "HidingSolutionStartDirective",
     "RemoveHiddenGatedSolutions",
+    "RemoveSolutions",
+    "solutions_hidden",
     "strip_solutions_markdown",
     "strip_solutions_notebook",
     "setup",
@@ -260,8 +273,37 @@ class RemoveHiddenGatedSolutions(SphinxTransform):
                 parent.remove(child)
 
 
+#: ``quatbook_solutions``: the lecturer's edition shows the solutions, the student's leaves them out.
+SOLUTIONS = ("show", "hide")
+
+
+def solutions_hidden(config) -> bool:
+    """Whether this build is a student edition (``quatbook_solutions = "hide"`` or ``hide_solutions``)."""
+    return bool(config.hide_solutions) or config.quatbook_solutions == "hide"
+
+
+def check_solutions_setting(app, config) -> None:
+    if config.quatbook_solutions not in SOLUTIONS:
+        raise ValueError(f"Expected quatbook_solutions to be one of {SOLUTIONS}, got {config.quatbook_solutions!r}.")
+
+
+class RemoveSolutions(SphinxPostTransform):
+    """The student edition: every solution (sphinx-exercise's merged ``solution_node``) left out as it is written.
+
+    Runs before sphinx-exercise's post-transforms resolve references and titles.
+    """
+
+    default_priority = 4
+
+    def run(self, **kwargs) -> None:
+        if self.app.config.quatbook_solutions != "hide":
+            return
+        for node in list(self.document.findall(solution_node)):
+            node.parent.remove(node)
+
+
 def _strip_copied_sources(app, exception):
-    if exception is not None or not app.config.hide_solutions:
+    if exception is not None or not solutions_hidden(app.config):
         return
     sources = Path(app.outdir) / "_sources"
     if not sources.is_dir():
@@ -302,6 +344,11 @@ def setup(app):
     app.add_directive("exercise-hint", HintDirective)
     app.connect("builder-inited", _add_static)
     app.add_transform(RemoveHiddenGatedSolutions)
+    # "html", not "env": the student edition is written from the lecturer's environment (nothing is read
+    # again), and a site written in the other edition is outdated, so every page is written again
+    app.add_config_value("quatbook_solutions", "show", "html")
+    app.connect("config-inited", check_solutions_setting)
+    app.add_post_transform(RemoveSolutions)
     # Late (default is 500), so that notebooks other extensions write into _sources/ are stripped too.
     app.connect("build-finished", _strip_copied_sources, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
