@@ -4,8 +4,8 @@ For every registered explorable, on its chapter's built page: it opens from the 
 its states only then; every control moves with the arrow keys, updates its ``aria-valuetext`` and
 changes the drawing; at chosen values the drawn state (the bounds vtk.js computes for each mesh after
 applying its matrix, the labels, the message, the data) equals what the scene's own functions compute
-from the numeric core for those values (``Explorable.state_at``); nothing plays by itself; print shows the
-PNG. For the three explorables of issue 12 the semantics too: the gimbal's lock is said as it happens,
+from the numeric core for those values (``Explorable.state_at``); as each control moves, no label covers
+another or is cut off by the view's edge; nothing plays by itself; print shows the PNG. For the three explorables of issue 12 the semantics too: the gimbal's lock is said as it happens,
 r' = q r q̄, the drawn SLERP/NLERP states are ``qb.slerp``/``qb.nlerp``. For every static 3D scene, "Rotate in
 3D" keeps the labels of the picture and fills its frame like it.
 
@@ -200,6 +200,7 @@ def test_explorable_drawn_state_at_chosen_values_is_the_numeric_cores(module_pag
     for key, value in state["values"].items():
         np.testing.assert_allclose(drawn["data"][key], np.ravel(value), atol=VALUE_ATOL)
     assert _labels_cut_off(figure) == [], f"{name}: labels cut off by the edge of the view"
+    assert _labels_overlapping(figure) == [], f"{name}: labels covering each other"
 
 
 LABELS_CUT_OFF = """layer => {
@@ -221,11 +222,56 @@ def _labels_cut_off(figure):
     return cut
 
 
+LABELS_OVERLAPPING = """layer => {
+  const spans = Array.from(layer.querySelectorAll('.quatbook-player-label:not([hidden])'))
+    .filter(span => span.textContent.trim());
+  const boxes = spans.map(span => span.getBoundingClientRect()), pairs = [];
+  for (let i = 0; i < spans.length; i++) for (let j = i + 1; j < spans.length; j++) {
+    const a = boxes[i], b = boxes[j];
+    if (a.left < b.right - 0.5 && b.left < a.right - 0.5 && a.top < b.bottom - 0.5 && b.top < a.bottom - 0.5)
+      pairs.push(spans[i].textContent + " / " + spans[j].textContent);
+  }
+  return pairs;
+}"""
+
+
+def _labels_overlapping(figure):
+    """The pairs of shown labels of one view whose boxes overlap ("n / θ")."""
+    pairs = []
+    for layer in figure.locator(".quatbook-player-labels").all():
+        pairs += layer.evaluate(LABELS_OVERLAPPING)
+    return pairs
+
+
+@pytest.mark.parametrize("name", _by_page(EXPLORABLES))
+def test_explorable_labels_stay_clear_of_each_other_and_inside_the_view(module_page, name):
+    """Each parameter through every third value, the others at their defaults: no label covers another, none
+    is cut off. The player centred every label above its anchor, so that in the Rodrigues explorable "−q"
+    covered the sphere's "turns by 180°" and "θ" covered "n" at the default state, and the gimbal's angles
+    its axes' names; a label now steps aside to the nearest clear place (explorable.js, ``placeLabels``)."""
+    page = module_page(_rel(name)).page
+    figure = _open(page, name)
+    ex = _explorable(name)
+    for p in ex.parameters:
+        _set_by_keyboard(page, figure, p.name, p.default_index)
+    found = {}
+    for p in ex.parameters:
+        _set_by_keyboard(page, figure, p.name, 0)
+        for i in range(len(p.values)):
+            if i % 3 == 0 or i == p.default_index:
+                page.wait_for_timeout(30)
+                if bad := _labels_overlapping(figure) + _labels_cut_off(figure):
+                    found[p.name, p.values[i]] = bad
+            page.keyboard.press("ArrowRight")
+        _set_by_keyboard(page, figure, p.name, p.default_index)
+    assert found == {}, f"{name}: labels overlapping or cut off at (parameter, value): {found}"
+
+
 @_on_page("hopf-explore")
 def test_hopf_labels_stay_whole_inside_the_view_at_every_base_point(module_page):
     """The fibre's label sits above the fibre's top; for base points whose fibre reaches the view's left
     edge it was cut off (stage 3, polar 120-160 degrees at azimuths 180 and 270): the player keeps each label
-    inside the view."""
+    inside the view, and clear of the others."""
     name = "hopf-explore"
     page = module_page(_rel(name)).page
     figure = _open(page, name)
@@ -240,9 +286,9 @@ def test_hopf_labels_stay_whole_inside_the_view_at_every_base_point(module_page)
         for j, polar in enumerate(params["polar"].values):
             _set_by_keyboard(page, figure, "polar", j)
             page.wait_for_timeout(50)
-            if shown := _labels_cut_off(figure):
+            if shown := _labels_cut_off(figure) + _labels_overlapping(figure):
                 cut[polar, azimuth] = shown
-    assert cut == {}, f"{name}: labels cut off at (polar, azimuth): {cut}"
+    assert cut == {}, f"{name}: labels cut off or overlapping at (polar, azimuth): {cut}"
 
 
 @pytest.mark.parametrize("name", _by_page(EXPLORABLES))

@@ -159,22 +159,62 @@
     if (this.onstate) this.onstate();
   };
 
+  /* How far a label may step aside to clear the labels placed before it: up to LABEL_STEPS of its height up
+     or down, and by its width to either side. */
+  var LABEL_STEPS = 3;
+  var LABEL_MOVES = (function () {
+    var moves = [];
+    for (var side = -1; side <= 1; side++) {
+      for (var step = -LABEL_STEPS; step <= LABEL_STEPS; step++) moves.push([side, step]);
+    }
+    return moves;
+  })();
+
+  function clamp(v, lo, hi) { return Math.min(Math.max(v, lo), Math.max(lo, hi)); }
+
+  function overlapping(a, b) {
+    return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+  }
+
   Player.prototype.placeLabels = function (coords, size) {
     var w = this.container.clientWidth, h = this.container.clientHeight;
     var sx = w / size[0], sy = h / size[1], scale = w / this.data.size[0];
-    var self = this;
+    var self = this, spots = [];
     this.labelEls.forEach(function (span, i) {
       var p = coords[i];
-      if (!p) return;
+      if (!p || span.hidden || !span.textContent) return;
       /* pyvista's font size in points draws glyphs about 0.75 of that in pixels */
       span.style.fontSize = Math.max(13, 0.8 * self.data.labels[i].fontSize * scale).toFixed(1) + "px";
-      /* centred above its anchor, but kept whole inside the view: an anchor near the edge (the Hopf
-         fibre's top at some base points) would otherwise cut its label off */
-      var half = span.offsetWidth / 2 + 2, tall = span.offsetHeight + 2;
-      var x = Math.min(Math.max(p[0] * sx, half), Math.max(half, w - half));
-      var y = Math.min(Math.max(h - p[1] * sy, tall), Math.max(tall, h - 2));
-      span.style.left = x.toFixed(1) + "px";
-      span.style.top = y.toFixed(1) + "px";
+      spots.push({ span: span, order: i, x: p[0] * sx, y: h - p[1] * sy,
+                   half: span.offsetWidth / 2 + 2, tall: span.offsetHeight + 2,
+                   fixed: (self.data.labels[i].depends || []).length === 0 });
+    });
+    /* Each label is centred above its anchor, but kept whole inside the view (an anchor near the edge, the
+       Hopf fibre's top at some base points, would otherwise cut its label off) and clear of the labels placed
+       before it: those that move with the parameters (a point's name) first, then the fixed captions (the
+       sphere's "turns by 180°"), which give way. A label that would cover one placed before it takes the
+       nearest clear place among LABEL_MOVES (the gimbal's axes' names crowd near the lock); if none is
+       clear, it stays above its anchor. */
+    spots.sort(function (a, b) { return (a.fixed - b.fixed) || (a.order - b.order); });
+    var placed = [];
+    spots.forEach(function (s) {
+      var moves = LABEL_MOVES.slice().sort(function (a, b) {
+        return Math.hypot(2 * s.half * a[0], s.tall * a[1]) - Math.hypot(2 * s.half * b[0], s.tall * b[1]);
+      });
+      var box = null;
+      for (var k = 0; k < moves.length; k++) {
+        var x = clamp(s.x + 2 * s.half * moves[k][0], s.half, w - s.half);
+        var y = clamp(s.y + s.tall * moves[k][1], s.tall, h - 2);
+        var candidate = [x - s.half, y - s.tall, x + s.half, y];
+        if (k === 0) box = candidate;
+        if (!placed.some(function (other) { return overlapping(candidate, other); })) {
+          box = candidate;
+          break;
+        }
+      }
+      placed.push(box);
+      s.span.style.left = ((box[0] + box[2]) / 2).toFixed(1) + "px";
+      s.span.style.top = box[3].toFixed(1) + "px";
     });
   };
 
