@@ -52,10 +52,27 @@ from latexpdf import compile_pdf, pdf_name
 ROOT = Path(__file__).resolve().parents[1]
 
 
+#: the package's files that executed pages depend on: its code, its compiled catalogues and the 3D player
+#: (``scenes/player``: a cell writes it next to its scene's files, so a cached page keeps the old one)
+DIGESTED = (".py", ".mo", ".js", ".html")
+
+
 def package_digest(root: Path) -> str:
-    """A digest of the package's source: the executed pages depend on it as much as on their own text."""
+    """A digest of the package's source: the executed pages depend on it as much as on their own text.
+
+    >>> import tempfile
+    >>> root = Path(tempfile.mkdtemp()); player = root / "src" / "quatbook" / "scenes" / "player"
+    >>> player.mkdir(parents=True); _ = (player / "explorable.js").write_text("var a;")
+    >>> before = package_digest(root); _ = (player / "explorable.js").write_text("var b;")
+    >>> package_digest(root) != before
+    True
+    >>> before = package_digest(root); _ = (player / "notes.txt").write_text("not digested")
+    >>> package_digest(root) == before
+    True
+    """
     digest = hashlib.sha256()
-    for path in sorted(p for p in (root / "src" / "quatbook").rglob("*") if p.suffix in (".py", ".mo")):
+    for path in sorted(p for p in (root / "src" / "quatbook").rglob("*")
+                       if p.suffix in DIGESTED and p.is_file() and "__pycache__" not in p.parts):
         digest.update(path.relative_to(root).as_posix().encode())
         digest.update(path.read_bytes())
     return digest.hexdigest()

@@ -76,8 +76,9 @@ files must still be in ``book/_static/scenes/``. They stay there between
 builds; after deleting that directory, either run ``jupyter-book clean`` (so
 the notebooks execute again) or rewrite every scene's files with
 ``python -m quatbook.scenes`` (run from the repository root). The figure's
-HTML is part of the cached output too: a change to this package's HTML
-reaches the pages only when the notebooks execute again (a clean build).
+HTML and the player are part of the cached output too: the book's build
+(``tools/build_book.py``) executes every page again when the package's code,
+catalogues or player (``scenes/player``) changed.
 
 Registry
 --------
