@@ -214,12 +214,14 @@ LABELS_CUT_OFF = """layer => {
 }"""
 
 
+def _in_each_view(figure, script):
+    """What `script` finds in each view's layer of labels, one list."""
+    return [found for layer in figure.locator(".quatbook-player-labels").all() for found in layer.evaluate(script)]
+
+
 def _labels_cut_off(figure):
     """The texts of the shown labels that do not lie whole inside their view."""
-    cut = []
-    for layer in figure.locator(".quatbook-player-labels").all():
-        cut += layer.evaluate(LABELS_CUT_OFF)
-    return cut
+    return _in_each_view(figure, LABELS_CUT_OFF)
 
 
 LABELS_OVERLAPPING = """layer => {
@@ -237,10 +239,7 @@ LABELS_OVERLAPPING = """layer => {
 
 def _labels_overlapping(figure):
     """The pairs of shown labels of one view whose boxes overlap ("n / θ")."""
-    pairs = []
-    for layer in figure.locator(".quatbook-player-labels").all():
-        pairs += layer.evaluate(LABELS_OVERLAPPING)
-    return pairs
+    return _in_each_view(figure, LABELS_OVERLAPPING)
 
 
 @pytest.mark.parametrize("name", _by_page(EXPLORABLES))
