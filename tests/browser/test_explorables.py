@@ -4,8 +4,8 @@ For every registered explorable, on its chapter's built page: it opens from the 
 its states only then; every control moves with the arrow keys, updates its ``aria-valuetext`` and
 changes the drawing; at chosen values the drawn state (the bounds vtk.js computes for each mesh after
 applying its matrix, the labels, the message, the data) equals what the scene's own functions compute
-from the numeric core for those values (``Explorable.state_at``); as each control moves, no label covers
-another or is cut off by the view's edge; nothing plays by itself; print shows the PNG. For the three explorables of issue 12 the semantics too: the gimbal's lock is said as it happens,
+from the numeric core for those values (``Explorable.state_at``); at every third value of each parameter no
+label covers another or is cut off by the view's edge; nothing plays by itself; print shows the PNG. For the three explorables of issue 12 the semantics too: the gimbal's lock is said as it happens,
 r' = q r q̄, the drawn SLERP/NLERP states are ``qb.slerp``/``qb.nlerp``. For every static 3D scene, "Rotate in
 3D" keeps the labels of the picture and fills its frame like it.
 
@@ -199,47 +199,53 @@ def test_explorable_drawn_state_at_chosen_values_is_the_numeric_cores(module_pag
     assert message == state["message"].strip()
     for key, value in state["values"].items():
         np.testing.assert_allclose(drawn["data"][key], np.ravel(value), atol=VALUE_ATOL)
-    assert _labels_cut_off(figure) == [], f"{name}: labels cut off by the edge of the view"
-    assert _labels_overlapping(figure) == [], f"{name}: labels covering each other"
+    assert _label_faults(figure) == [], f"{name}: labels cut off by the edge of the view or covering each other"
 
 
-LABELS_CUT_OFF = """layer => {
-  const box = layer.getBoundingClientRect();
-  return Array.from(layer.querySelectorAll('.quatbook-player-label:not([hidden])'))
-    .filter(span => span.textContent.trim())
-    .filter(span => { const r = span.getBoundingClientRect();
-                      return r.left < box.left - 0.5 || r.right > box.right + 0.5 ||
-                             r.top < box.top - 0.5 || r.bottom > box.bottom + 0.5; })
-    .map(span => span.textContent);
+#: In each view of a figure: the shown labels not whole inside the view ("cut off: r"), and the pairs of shown
+#: labels whose boxes overlap ("n / θ"). One call per state: the sweeps below check hundreds of states.
+LABEL_FAULTS = """figure => {
+  const faults = [];
+  for (const layer of figure.querySelectorAll('.quatbook-player-labels')) {
+    const box = layer.getBoundingClientRect();
+    const spans = Array.from(layer.querySelectorAll('.quatbook-player-label:not([hidden])'))
+      .filter(span => span.textContent.trim());
+    const boxes = spans.map(span => span.getBoundingClientRect());
+    boxes.forEach((r, i) => {
+      if (r.left < box.left - 0.5 || r.right > box.right + 0.5 || r.top < box.top - 0.5 ||
+          r.bottom > box.bottom + 0.5) faults.push("cut off: " + spans[i].textContent);
+    });
+    for (let i = 0; i < spans.length; i++) for (let j = i + 1; j < spans.length; j++) {
+      const a = boxes[i], b = boxes[j];
+      if (a.left < b.right - 0.5 && b.left < a.right - 0.5 && a.top < b.bottom - 0.5 && b.top < a.bottom - 0.5)
+        faults.push(spans[i].textContent + " / " + spans[j].textContent);
+    }
+  }
+  return faults;
 }"""
 
 
-def _in_each_view(figure, script):
-    """What `script` finds in each view's layer of labels, one list."""
-    return [found for layer in figure.locator(".quatbook-player-labels").all() for found in layer.evaluate(script)]
+def _label_faults(figure):
+    """The labels cut off by the edge of their view, and the pairs of labels covering each other."""
+    return figure.evaluate(LABEL_FAULTS)
 
 
 def _labels_cut_off(figure):
     """The texts of the shown labels that do not lie whole inside their view."""
-    return _in_each_view(figure, LABELS_CUT_OFF)
+    return [fault.removeprefix("cut off: ") for fault in _label_faults(figure) if fault.startswith("cut off: ")]
 
 
-LABELS_OVERLAPPING = """layer => {
-  const spans = Array.from(layer.querySelectorAll('.quatbook-player-label:not([hidden])'))
-    .filter(span => span.textContent.trim());
-  const boxes = spans.map(span => span.getBoundingClientRect()), pairs = [];
-  for (let i = 0; i < spans.length; i++) for (let j = i + 1; j < spans.length; j++) {
-    const a = boxes[i], b = boxes[j];
-    if (a.left < b.right - 0.5 && b.left < a.right - 0.5 && a.top < b.bottom - 0.5 && b.top < a.bottom - 0.5)
-      pairs.push(spans[i].textContent + " / " + spans[j].textContent);
-  }
-  return pairs;
-}"""
+#: Each index of one parameter set in turn through the player (``set`` draws it at once), the label faults of
+#: each state; then the parameter back at ``back``. One call for a whole sweep.
+SWEEP = ("(figure, [name, param, indices, back]) => { const faults = " + LABEL_FAULTS + ";\n"
+         "  const player = window.quatbookPlayers[name], found = {};\n"
+         "  for (const i of indices) { player.set(param, i); const f = faults(figure); if (f.length) found[i] = f; }\n"
+         "  player.set(param, back);\n  return found;\n}")
 
 
-def _labels_overlapping(figure):
-    """The pairs of shown labels of one view whose boxes overlap ("n / θ")."""
-    return _in_each_view(figure, LABELS_OVERLAPPING)
+def _sweep_label_faults(figure, name, param, indices, back):
+    """``{index: faults}`` for the states of `param` at `indices` (the other parameters where they are)."""
+    return {int(i): faults for i, faults in figure.evaluate(SWEEP, [name, param, list(indices), back]).items()}
 
 
 @pytest.mark.parametrize("name", _by_page(EXPLORABLES))
@@ -255,14 +261,9 @@ def test_explorable_labels_stay_clear_of_each_other_and_inside_the_view(module_p
         _set_by_keyboard(page, figure, p.name, p.default_index)
     found = {}
     for p in ex.parameters:
-        _set_by_keyboard(page, figure, p.name, 0)
-        for i in range(len(p.values)):
-            if i % 3 == 0 or i == p.default_index:
-                page.wait_for_timeout(30)
-                if bad := _labels_overlapping(figure) + _labels_cut_off(figure):
-                    found[p.name, p.values[i]] = bad
-            page.keyboard.press("ArrowRight")
-        _set_by_keyboard(page, figure, p.name, p.default_index)
+        indices = sorted({*range(0, len(p.values), 3), p.default_index})
+        for i, faults in _sweep_label_faults(figure, name, p.name, indices, p.default_index).items():
+            found[p.name, p.values[i]] = faults
     assert found == {}, f"{name}: labels overlapping or cut off at (parameter, value): {found}"
 
 
@@ -282,11 +283,10 @@ def test_hopf_labels_stay_whole_inside_the_view_at_every_base_point(module_page)
         if i % 3:
             continue
         _set_by_keyboard(page, figure, "azimuth", i)
-        for j, polar in enumerate(params["polar"].values):
-            _set_by_keyboard(page, figure, "polar", j)
-            page.wait_for_timeout(50)
-            if shown := _labels_cut_off(figure) + _labels_overlapping(figure):
-                cut[polar, azimuth] = shown
+        polars = params["polar"].values
+        for j, faults in _sweep_label_faults(figure, name, "polar", range(len(polars)),
+                                             params["polar"].default_index).items():
+            cut[polars[j], azimuth] = faults
     assert cut == {}, f"{name}: labels cut off or overlapping at (polar, azimuth): {cut}"
 
 
