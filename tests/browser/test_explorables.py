@@ -5,8 +5,9 @@ its states only then; every control moves with the arrow keys, updates its ``ari
 changes the drawing; at chosen values the drawn state (the bounds vtk.js computes for each mesh after
 applying its matrix, the labels, the message, the data) equals what the scene's own functions compute
 from the numeric core for those values (``Explorable.state_at``); at every third value of each parameter no
-label covers another or is cut off by the view's edge; nothing plays by itself; print shows the PNG. For the three explorables of issue 12 the semantics too: the gimbal's lock is said as it happens,
-r' = q r q̄, the drawn SLERP/NLERP states are ``qb.slerp``/``qb.nlerp``. For every static 3D scene, "Rotate in
+label covers another or is cut off by the view's edge; nothing plays by itself; print shows the PNG. For the
+three explorables of issue 12 the semantics too: the gimbal's lock is said as it happens, r' = q r q̄, the
+drawn SLERP/NLERP states are ``qb.slerp``/``qb.nlerp``. For every static 3D scene, "Rotate in
 3D" keeps the labels of the picture and fills its frame like it.
 
 Uses ``module_page`` (pages it clicks in) of ``tests/browser/conftest.py``: the tests of one chapter page
