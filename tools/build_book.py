@@ -82,7 +82,8 @@ def drop_stale_cache(root: Path, out: Path) -> None:
     """Forget executed notebooks when the package changed since they ran.
 
     myst-nb's cache is keyed on each notebook's own cells, so after a change in ``quatbook`` a cached
-    page would still show the outputs (and the verified proofs) of the old code.
+    page would still show the outputs (and the verified proofs) of the old code. Sphinx's environment
+    (``.doctrees``) goes too: with it, Sphinx would read no unchanged page again, so none would execute.
     """
     stamp = out / ".quatbook-digest"
     current = package_digest(root)
@@ -91,6 +92,7 @@ def drop_stale_cache(root: Path, out: Path) -> None:
     if (out / ".jupyter_cache").exists():
         print("quatbook changed since the last build: executing every page again.")
         shutil.rmtree(out / ".jupyter_cache")
+        shutil.rmtree(out / ".doctrees", ignore_errors=True)
     out.mkdir(parents=True, exist_ok=True)
     stamp.write_text(current)
 

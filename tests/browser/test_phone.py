@@ -6,6 +6,7 @@
   renders no top navbar, so the visible button is the only one.)
 - On every page at 390 px: the page does not scroll sideways, no word is broken inside a table cell, and
   every code cell and output either fits (wraps) or scrolls inside its own box.
+- Every explorable, opened at 390 px, has all its controls whole inside the page.
 - Printed, the solutions that the site folds away ("Click to show") are open, without the button; the
   student edition has no solution to print.
 
@@ -27,6 +28,8 @@ from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 
 import pytest
+
+from quatbook.scenes import SCENES
 
 from .conftest import WAIT_TIMEOUT_MS, PageRecorder
 
@@ -213,6 +216,33 @@ def test_no_word_is_split_in_a_table_cell(phone_site_page):
 def test_code_cells_wrap_or_scroll_inside_themselves(phone_site_page):
     pushing = phone_site_page.page.evaluate(CODE_THAT_PUSHES)
     assert pushing == [], f"{phone_site_page.rel}: code wider than its box and not scrolling: {pushing[:5]}"
+
+
+#: the chapters with explorables (quatbook.scenes.SCENES), each opened on a phone
+EXPLORABLE_PAGES = sorted({f"book/{scene.chapter}.html" for scene in SCENES.values() if scene.kind == "explorable"})
+
+#: every control of the open explorables (sliders, their values, Play, Reset view) not whole inside the page
+CONTROLS_CUT_OFF = """() => Array.from(document.querySelectorAll(
+    '.quatbook-explorable-controls input, .quatbook-explorable-controls output, .quatbook-explorable-controls button'))
+  .filter(e => e.offsetParent !== null)
+  .filter(e => { const r = e.getBoundingClientRect();
+                 return r.left < -0.5 || r.right > document.documentElement.clientWidth + 0.5; })
+  .map(e => (e.closest('.quatbook-explorable').dataset.scene + ': ' + (e.textContent.trim() || e.dataset.param || e.type)))"""
+
+
+@pytest.mark.parametrize("rel", EXPLORABLE_PAGES)
+def test_explorable_controls_fit_a_phone(fresh_page, rel):
+    """Each explorable opened at 390 px: every control lies whole inside the page (the Rodrigues figure's Play
+    button sat beside its slider, 43 px past the edge, where the page does not scroll to)."""
+    page = fresh_page(rel, "phone").page
+    names = page.eval_on_selector_all(".quatbook-scene button.quatbook-explore",
+                                      "bs => bs.map(b => b.closest('.quatbook-scene').dataset.scene)")
+    assert names, f"{rel}: no explorable"
+    for name in names:
+        page.locator(f'.quatbook-scene[data-scene="{name}"] button.quatbook-explore').click()
+        page.wait_for_selector(f'.quatbook-explorable[data-scene="{name}"][data-ready="true"]', timeout=60_000)
+    cut = page.evaluate(CONTROLS_CUT_OFF)
+    assert cut == [], f"{rel}: controls cut off at 390 px: {cut}"
 
 
 def test_no_formula_is_cut_off(phone_site_page):

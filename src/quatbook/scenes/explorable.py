@@ -676,8 +676,8 @@ _STYLE = """<style>
  text-shadow:0 0 3px #fff,0 0 3px #fff,0 0 2px #fff}
 .quatbook-explorable-controls{display:flex;flex-wrap:wrap;gap:.3em 1.6em;align-items:center;
  margin:.3em 0 .5em}
-.quatbook-explorable-control{display:flex;align-items:center;gap:.5em}
-.quatbook-explorable-control input[type=range]{width:12em}
+.quatbook-explorable-control{display:flex;flex-wrap:wrap;align-items:center;gap:.3em .5em;max-width:100%}
+.quatbook-explorable-control input[type=range]{width:12em;max-width:100%}
 .quatbook-explorable-control input:focus-visible{outline:3px solid #0072B2;outline-offset:2px}
 .quatbook-explorable-control output{min-width:5.5em;font-variant-numeric:tabular-nums}
 .quatbook-explorable-controls button{font:inherit;padding:.2em .8em;border:1px solid #0072B2;
